@@ -51,7 +51,8 @@ from .validation import check_real
 __all__ = ["curvature_sum", "curvature_difference", "delta_star", "delta_star_hamrock_brewe", "ellipticity", "raceway_stiffness",
            "combined_stiffness", "ball_set_stiffness_constant", "raceway_constants", "cage_speed",
            "ball_set_force", "ball_set_force_stiffness", "ball_loads", "static_deflection",
-           "linearised_radial_stiffness", "SYMMETRIC_CAGE_ANGLE"]
+           "linearised_radial_stiffness", "max_contact_pressure", "static_limit_ball_load",
+           "SYMMETRIC_CAGE_ANGLE"]
 
 #: A ball straight below the centre: the ball set is mirror-symmetric about the vertical.
 SYMMETRIC_CAGE_ANGLE = -0.5 * math.pi
@@ -221,6 +222,50 @@ def combined_stiffness(k_i, k_o):
     check_real("combined_stiffness", "k_i", k_i, 0.0, math.inf, lo_open=True)
     check_real("combined_stiffness", "k_o", k_o, 0.0, math.inf, lo_open=True)
     return (k_i ** (-2.0 / 3.0) + k_o ** (-2.0 / 3.0)) ** -1.5
+
+
+def max_contact_pressure(ball_load_N, bearing, inner=True):
+    """Hertz pressure ``p_max = 3 Q / (2 pi a b)`` [Pa] at a ball/raceway contact under load ``Q``.
+
+    Harris (ch. 6): ``a = a* (3 Q A / (2 sum rho))^(1/3)``, ``b = b* (...)^(1/3)`` with
+    ``a* = (2 k^2 E(m) / pi)^(1/3)``, ``b* = (2 E(m) / (pi k))^(1/3)``, ``m = 1 - 1/k^2``,
+    ``A = (1 - nu_r^2)/E_r + (1 - nu_b^2)/E_b`` and ``k = ellipticity(F(rho))`` (Eqs. 17-18).
+    ``bearing`` is a ``rotordrop.params.BearingParams``. The inner contact is the more highly
+    stressed one (smaller conformity, convex race).
+
+    >>> from rotordrop.params import load_machine
+    >>> b = load_machine().bearing
+    >>> p1, p8 = max_contact_pressure(1000.0, b), max_contact_pressure(8000.0, b)
+    >>> round(p8 / p1, 12), max_contact_pressure(1000.0, b, inner=False) < p1     # p ~ Q^(1/3)
+    (2.0, True)
+    """
+    check_real("max_contact_pressure", "ball_load_N", ball_load_N, 0.0, 1e9)
+    alpha = math.radians(bearing.contact_angle_deg)
+    f = bearing.inner_conformity if inner else bearing.outer_conformity
+    srho = curvature_sum(bearing.ball_diameter_m, bearing.pitch_diameter_m, f, alpha, inner)
+    k = ellipticity(curvature_difference(bearing.ball_diameter_m, bearing.pitch_diameter_m, f, alpha, inner))
+    E = _elliptic(1.0 - 1.0 / (k * k))[1]
+    A = (1.0 - bearing.nu_race ** 2) / bearing.E_race_Pa + (1.0 - bearing.nu_ball ** 2) / bearing.E_ball_Pa
+    scale = (3.0 * ball_load_N * A / (2.0 * srho)) ** (1.0 / 3.0)
+    a = (2.0 * k * k * E / math.pi) ** (1.0 / 3.0) * scale
+    b = (2.0 * E / (math.pi * k)) ** (1.0 / 3.0) * scale
+    return 3.0 * ball_load_N / (2.0 * math.pi * a * b) if ball_load_N > 0.0 else 0.0
+
+
+def static_limit_ball_load(bearing) -> float:
+    """Ball load [N] at which the inner contact reaches ``bearing.static_contact_stress_limit_Pa``.
+
+    ISO 76 defines the static load rating ``C0`` by 4200 MPa at the most heavily loaded contact
+    of a radial ball bearing; since ``p_max ~ Q^(1/3)``, ``Q0 = Q1 (p_limit / p_max(Q1))^3``.
+    A ball load above ``Q0`` dents the raceway permanently (a static overload, flagged by the drop).
+
+    >>> from rotordrop.params import load_machine
+    >>> b = load_machine().bearing
+    >>> q0 = static_limit_ball_load(b)
+    >>> round(max_contact_pressure(q0, b) / 4.2e9, 9)
+    1.0
+    """
+    return 1000.0 * (bearing.static_contact_stress_limit_Pa / max_contact_pressure(1000.0, bearing)) ** 3
 
 
 def raceway_constants(bearing) -> dict:

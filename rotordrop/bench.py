@@ -49,7 +49,7 @@ def where_the_time_goes(case, repeats=3) -> dict:
     from .drop.model import build_model
     from .drop.simulate import integrate_history
     model = build_model(case)
-    _, y, aux_rec, stats, wall = integrate_history(case, model)
+    _, y, aux_rec, stats, wall, _stopped = integrate_history(case, model)
     touching = (aux_rec[:, A_FN] > 0) | (aux_rec[:, AUX_PER_BEARING + A_FN] > 0)
     ys = {"contact": np.ascontiguousarray(y[touching]), "free": np.ascontiguousarray(y[~touching])}
     out = np.zeros(model.y0.size)

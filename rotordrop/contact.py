@@ -49,7 +49,7 @@ import numpy as np
 from .validation import check_real
 
 __all__ = ["penetration", "normal_force", "normal_force_derivative", "friction_coefficient",
-           "slip_velocity", "contact_force", "check_contact", "normal_force_curve",
+           "friction_coefficient_slope", "slip_velocity", "contact_force", "check_contact", "normal_force_curve",
            "friction_curve", "hertz_line_penetration", "hertz_line_contact_force"]
 
 
@@ -110,6 +110,25 @@ def friction_coefficient(v_slip, mu_kinetic, mu_static, v_reg):
     if a <= v_reg:
         return mu_static * v_slip / v_reg
     return math.copysign(mu_kinetic + (mu_static - mu_kinetic) * math.exp(-(a - v_reg) / v_reg), v_slip)
+
+
+def friction_coefficient_slope(v_slip, mu_kinetic, mu_static, v_reg):
+    """``d mu / d v_slip`` of ``friction_coefficient`` (even in ``v_slip``; one-sided at the kink).
+
+    At ``|v| = v_reg`` the law has a kink (slope ``mu_s / v_reg`` inside the stick band, ``-(mu_s -
+    mu_k) / v_reg`` just outside); the stick-band value is returned there. The race equilibrium
+    uses it in its Jacobian, and brackets the kink when Newton's method alone does not converge.
+
+    >>> friction_coefficient_slope(0.01, 0.1, 0.15, 0.05), round(friction_coefficient_slope(0.06, 0.1, 0.15, 0.05), 6)
+    (3.0, -0.818731)
+    >>> h = 1e-7; fd = (friction_coefficient(0.08 + h, 0.1, 0.15, 0.05) - friction_coefficient(0.08 - h, 0.1, 0.15, 0.05)) / (2 * h)
+    >>> abs(friction_coefficient_slope(-0.08, 0.1, 0.15, 0.05) - fd) < 1e-6
+    True
+    """
+    a = abs(v_slip)
+    if a <= v_reg:
+        return mu_static / v_reg
+    return -(mu_static - mu_kinetic) / v_reg * math.exp(-(a - v_reg) / v_reg)
 
 
 def slip_velocity(nx, ny, vx_rel, vy_rel, omega_shaft, omega_race, shaft_radius, race_radius):

@@ -168,12 +168,15 @@ class OperationParams:
     speed_rpm: float
     eccentricity_m: float
     air_gap_m: float
+    amb_air_gap_m: float = 2.0e-4
 
     def __post_init__(self):
         o = "OperationParams"
         _nonneg(o, "speed_rpm", self.speed_rpm, 2e5)
         _nonneg(o, "eccentricity_m", self.eccentricity_m, 1e-3, hint=MM)
         check_real(o, "air_gap_m", self.air_gap_m, 0.0, 5e-3, lo_open=True, hint=MM)
+        check_real(o, "amb_air_gap_m", self.amb_air_gap_m, self.air_gap_m, 1e-2, lo_open=True,
+                   hint="the magnetic bearing's air gap must exceed the touchdown-bearing gap air_gap_m; is it in mm?")
 
 
 @dataclass(frozen=True)
@@ -216,6 +219,10 @@ class BearingParams:
     inner_race_mass_kg: float
     inner_race_inertia_kg_m2: float
     race_centering_stiffness_N_m: float
+    inner_ring_inertia_kg_m2: float = 0.0
+    ball_density_kg_m3: float = 0.0
+    cage_mass_kg: float = 0.0
+    static_contact_stress_limit_Pa: float = 4.2e9
 
     def __post_init__(self):
         o = "BearingParams"
@@ -243,6 +250,11 @@ class BearingParams:
         _pos(o, "stiffness_N_m", self.stiffness_N_m, 1e13, hint="")
         _pos(o, "inner_race_mass_kg", self.inner_race_mass_kg, 100.0, hint="")
         _pos(o, "inner_race_inertia_kg_m2", self.inner_race_inertia_kg_m2, 1.0, hint="")
+        _nonneg(o, "inner_ring_inertia_kg_m2", self.inner_ring_inertia_kg_m2, 1.0, hint="")
+        _nonneg(o, "ball_density_kg_m3", self.ball_density_kg_m3, 25e3, hint="steel is 7850, silicon nitride 3200")
+        _nonneg(o, "cage_mass_kg", self.cage_mass_kg, 10.0, hint="is it in g?")
+        check_real(o, "static_contact_stress_limit_Pa", self.static_contact_stress_limit_Pa, 1e8, 2e10, lo_open=True,
+                   hint="ISO 76 uses 4.2e9 Pa for radial ball bearings")
         check_real(o, "race_centering_stiffness_N_m", self.race_centering_stiffness_N_m, 0.0, 1e7,
                    hint="a weak numerical centring, far below the ball-set stiffness")
 
@@ -469,6 +481,35 @@ _SECTIONS = {"material": None, "rotor": RotorParams, "operation": OperationParam
              "life": LifeParams}
 
 
+def race_spin_inertia(bearing: dict) -> float:
+    """Polar inertia [kg m^2] that the inner race's spin carries: ring, balls and cage.
+
+    In pure rolling on a fixed outer race the cage turns at ``omega_c = (1 - gamma) omega_i / 2``
+    and each ball about its own axis at ``omega_b = (d_m / 2 D)(1 - gamma^2) omega_i`` (Harris,
+    Rolling Bearing Analysis, ch. 8), ``gamma = D cos(alpha) / d_m``. Equating kinetic energies::
+
+        J = J_ring + (Z m_b (d_m/2)^2 + m_cage (d_m/2)^2) ((1 - gamma)/2)^2
+                   + Z (2/5) m_b (D/2)^2 ((d_m / 2 D)(1 - gamma^2))^2
+
+    ``bearing`` is a ``[bearing]`` table (dict) with ``inner_ring_inertia_kg_m2``, ``n_balls``,
+    ``ball_diameter_m``, ``pitch_diameter_m``, ``contact_angle_deg``, ``ball_density_kg_m3`` and
+    ``cage_mass_kg``. For the paper's bearing the balls add ~15 % (silicon nitride; ~36 % in steel).
+
+    >>> b = dict(inner_ring_inertia_kg_m2=6.03e-5, n_balls=27, ball_diameter_m=0.007938,
+    ...          pitch_diameter_m=0.0725, contact_angle_deg=0.0, ball_density_kg_m3=3200.0, cage_mass_kg=0.0)
+    >>> round(race_spin_inertia(b) / 6.03e-5, 3)
+    1.146
+    """
+    D, dm = float(bearing["ball_diameter_m"]), float(bearing["pitch_diameter_m"])
+    gamma = D * math.cos(math.radians(float(bearing["contact_angle_deg"]))) / dm
+    m_ball = float(bearing["ball_density_kg_m3"]) * math.pi * D ** 3 / 6.0
+    cage_ratio = 0.5 * (1.0 - gamma)
+    spin_ratio = dm / (2.0 * D) * (1.0 - gamma * gamma)
+    orbit = (int(bearing["n_balls"]) * m_ball + float(bearing["cage_mass_kg"])) * (0.5 * dm) ** 2
+    spin = int(bearing["n_balls"]) * 0.4 * m_ball * (0.5 * D) ** 2
+    return float(bearing["inner_ring_inertia_kg_m2"]) + orbit * cage_ratio ** 2 + spin * spin_ratio ** 2
+
+
 def machine_from_dict(raw: dict, where: str = "machine", supports=None, rings=None) -> Machine:
     """Build a ``Machine`` from a parsed TOML dict (used by ``load_machine`` and case files)."""
     def parse():
@@ -493,6 +534,10 @@ def machine_from_dict(raw: dict, where: str = "machine", supports=None, rings=No
                     ds.append(_build(DiskParams, d, f"[[rotor.disks]] #{k}"))
                     sources[f"disk:{d.get('name', k)}"] = {"disk": d.get("source", "")}
                 table["disks"] = tuple(ds)
+            if sec == "bearing" and "inner_race_inertia_kg_m2" not in table and "inner_ring_inertia_kg_m2" in table:
+                table["inner_race_inertia_kg_m2"] = race_spin_inertia(table)
+                sources[sec]["inner_race_inertia_kg_m2"] = (
+                    "derived on loading (params.race_spin_inertia): ring + balls + cage at their rolling speeds")
             built[sec] = _build(_SECTIONS[sec], table, f"[{sec}]")
         return Machine(**built, supports=supports if supports is not None else load_supports(),
                        rings=rings if rings is not None else load_tolerance_rings(),

@@ -139,11 +139,27 @@ def test_result_round_trips_through_save_and_load(tmp_path):
     assert set(back.energy) == set(r.energy)
 
 
-def test_runaway_penetration_raises_with_time_and_partial_history():
+def test_a_stated_penetration_limit_ends_the_drop_with_a_result_not_an_error():
+    r = simulate(DropCase(t_end_s=0.05, max_penetration_m=1e-7))
+    assert r.stopped is not None and "max_penetration_m" in r.stopped and "TDB" in r.stopped
+    # it ends on the first accepted step past the limit: the free fall (4.7 ms) plus a few steps
+    pen = r.contact_force_N.max(axis=1)
+    assert 0.004 < r.t[-1] < 0.006 and np.all(np.isfinite(pen))
+    assert r.t[-1] * 1e3 == pytest.approx(float(r.stopped.split("t = ")[1].split(" ms")[0]), abs=0.01)
+    assert simulate(DropCase(t_end_s=0.01)).stopped is None
+
+
+def test_numerical_failure_raises_with_time_and_partial_history():
+    from rotordrop.drop.layout import P_E
+    from rotordrop.drop.model import build_model
+    from rotordrop.drop.simulate import integrate_history
+    case = DropCase(t_end_s=0.02)
+    model = build_model(case)
+    model.P[P_E] = np.nan                   # a contact law that returns NaN at first touch
     with pytest.raises(SimulationError) as exc:
-        simulate(DropCase(t_end_s=0.05, max_penetration_m=1e-7))
+        integrate_history(case, model)
     err = exc.value
-    assert 0.003 < err.t < 0.05 and "penetration" in err.reason
+    assert 0.004 < err.t < 0.006 and ("non-finite" in err.reason or "did not converge" in err.reason)  # first touch
     assert err.partial.t[-1] == pytest.approx(err.t) and np.all(np.isfinite(err.partial.contact_force_N))
 
 

@@ -31,9 +31,9 @@ def test_grid_product_and_joint_axis():
     # a field the base filled from the machine is derived again for each point
     m = DropCase(t_end_s=T).machine
     ratio = m.contact.mu_static / m.contact.mu_kinetic
-    pts = grid({"t_end_s": T}, mu_kinetic=[0.05, 0.5], air_gap_m=[5e-5, 2e-4])
+    pts = grid({"t_end_s": T}, mu_kinetic=[0.05, 0.5], air_gap_m=[5e-5, 1.5e-4])
     assert [c.mu_static for c in pts[::2]] == pytest.approx([0.05 * ratio, 0.5 * ratio])
-    assert [c.max_penetration_m / c.air_gap_m for c in pts] == pytest.approx([0.25] * 4)
+    assert [c.amb_air_gap_m for c in pts] == [m.operation.amb_air_gap_m] * 4
     with pytest.raises(ValueError, match="mu_static"):           # DropCase still validates each point
         grid({"t_end_s": T, "mu_static": 0.15}, mu_kinetic=[0.5])
     with pytest.raises(ValueError, match="non-empty"):
@@ -100,9 +100,18 @@ def test_interrupted_sweep_resumes_without_recomputing(cases, tmp_path):
     assert again.computed == 0 and again.reused == len(cases)
 
 
-def test_failing_case_is_recorded_and_others_complete(tmp_path):
+def test_failing_case_is_recorded_and_others_complete(tmp_path, monkeypatch):
+    import rotordrop.drop
+    from rotordrop.drop import SimulationError
+    real = rotordrop.drop.simulate
+
+    def failing(case, *a, **k):           # a numerical failure injected for one case (drop phase 1 rad)
+        if case.drop_phase_rad == 1.0:
+            raise SimulationError(1e-3, "injected numerical failure", None)
+        return real(case, *a, **k)
+    monkeypatch.setattr(rotordrop.drop, "simulate", failing)
     good = DropCase(t_end_s=T)
-    bad = dataclasses.replace(good, max_penetration_m=1e-9)      # first contact already "runs away"
+    bad = dataclasses.replace(good, drop_phase_rad=1.0)
     cs = [good, bad, dataclasses.replace(good, support="Cs2")]
     rep = run_sweep(cs, tmp_path, workers=1, progress=False)
     assert [r["status"] for r in rep.rows] == ["ok", "failed", "ok"]

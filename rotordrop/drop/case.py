@@ -28,13 +28,12 @@ __all__ = ["DropCase", "load_case", "DEFAULT_MODES_PER_PLANE"]
 #: modes per bending plane when ``n_modes`` is None: every planar free-free mode below
 #: ``fe.DEFAULT_CUTOFF_HZ`` (5 kHz; 7 modes for the paper rotor). Convergence: notebooks 01, 06.
 DEFAULT_MODES_PER_PLANE = None
-#: default runaway guard: a penetration of a quarter of the air gap (~40 kN in Eq. 5)
-RUNAWAY_PENETRATION_OF_GAP = 0.25
 
 _FROM_MACHINE = {
     "speed_rpm": ("operation", "speed_rpm"),
     "eccentricity_m": ("operation", "eccentricity_m"),
     "air_gap_m": ("operation", "air_gap_m"),
+    "amb_air_gap_m": ("operation", "amb_air_gap_m"),
     "mu_kinetic": ("contact", "mu_kinetic"),
     "mu_static": ("contact", "mu_static"),
     "slip_velocity_reg_m_s": ("contact", "slip_velocity_reg_m_s"),
@@ -77,7 +76,15 @@ class DropCase:
         the mode count (to 0.1 % from 7 modes instead of ~3 %), at about 3x the steps, since the
         vectors' 12.6 kHz sets the stability limit.
     max_penetration_m : float, optional
-        Shaft/race penetration treated as a runaway failure; defaults to a quarter of the air gap.
+        A stated structural limit on the shaft/race penetration: a drop that exceeds it ends there
+        (``DropResult.stopped``). None (default): no limit; the drop ends early only where the
+        shaft reaches the magnetic bearing's air gap ``amb_air_gap_m`` at an AMB node.
+    amb_air_gap_m : float, optional
+        Radial air gap of the magnetic bearings [m] (the machine's, 0.2 mm): the physical end of a
+        drop whose shaft travels that far at an AMB node.
+    race_mass : bool
+        Give the inner races their mass back (translation as states, ``bearing.inner_race_mass_kg``)
+        instead of the quasi-static massless race; about 5-10x the steps, for checks.
     """
     machine: Machine | None = None
     support: str = "rigid"
@@ -98,6 +105,8 @@ class DropCase:
     axial: bool = True
     residual_flexibility: bool = False
     max_penetration_m: float | None = None
+    amb_air_gap_m: float | None = None
+    race_mass: bool = False
 
     def __post_init__(self):
         o = "DropCase"
@@ -116,8 +125,6 @@ class DropCase:
         for name, (sec, key) in _FROM_MACHINE.items():
             if getattr(self, name) is None:
                 object.__setattr__(self, name, getattr(getattr(m, sec), key))
-        if self.max_penetration_m is None:
-            object.__setattr__(self, "max_penetration_m", RUNAWAY_PENETRATION_OF_GAP * self.air_gap_m)
         check_choice(o, "support", self.support, set(m.supports) | {"rigid"})
         check_real(o, "speed_rpm", self.speed_rpm, 0.0, 2e5)
         check_real(o, "t_end_s", self.t_end_s, 0.0, 20.0, lo_open=True,
@@ -140,8 +147,11 @@ class DropCase:
             check_int(o, "n_modes", self.n_modes, 2, 20)
         check_real(o, "rtol", self.rtol, 0.0, 1e-2, lo_open=True)
         check_real(o, "atol_m", self.atol_m, 0.0, 1e-6, lo_open=True)
-        check_real(o, "max_penetration_m", self.max_penetration_m, 0.0, 1e-2, lo_open=True)
-        for name in ("gyroscopic", "axial", "residual_flexibility"):
+        if self.max_penetration_m is not None:
+            check_real(o, "max_penetration_m", self.max_penetration_m, 0.0, 1e-2, lo_open=True, hint="is it in mm?")
+        check_real(o, "amb_air_gap_m", self.amb_air_gap_m, self.air_gap_m, 1e-2, lo_open=True,
+                   hint="the magnetic bearing's air gap must exceed the touchdown-bearing air_gap_m; is it in mm?")
+        for name in ("gyroscopic", "axial", "residual_flexibility", "race_mass"):
             if not isinstance(getattr(self, name), bool):
                 raise ValueError(f"{o}.{name} = {getattr(self, name)!r} must be true or false")
 
@@ -149,7 +159,7 @@ class DropCase:
         """A copy with ``changes``, re-deriving every field that was filled from the machine.
 
         Unlike ``dataclasses.replace``, a new ``mu_kinetic`` re-derives ``mu_static`` (when it was
-        not given) and a new ``air_gap_m`` re-derives the runaway guard.
+        not given).
 
         >>> DropCase(t_end_s=0.1).replace(mu_kinetic=0.2).mu_static
         0.3

@@ -10,7 +10,7 @@ import math
 import numpy as np
 
 from .layout import (A_DX, A_DY, A_FT, A_PEN, AUX_PER_BEARING, P_CLR, P_E, P_GRAV, P_JI, P_K0,
-                     P_JP, P_KRB, P_KS, P_KZ, P_L, P_MO, P_MTOT, P_NB, P_RI, P_RIGID, P_RS, P_ZGAP,
+                     P_JP, P_KRB, P_KS, P_KZ, P_L, P_MO, P_MTOT, P_NB, P_RI, P_RIGID, P_RS, P_ZGAP, P_RACE_MASS, P_MI,
                      offsets)
 
 
@@ -48,7 +48,7 @@ def race_translation_friction_work(model, t, y, aux) -> np.ndarray:
     off = offsets(N)
     pos = y[:, :N] @ model.phi.T                     # shaft x1, y1, x2, y2
     total = np.zeros(len(t))
-    if len(t) < 2:
+    if len(t) < 2 or model.P[P_RACE_MASS] > 0.5:    # a race with mass has it in its slip speed
         return total
     for b in range(2):
         ab = AUX_PER_BEARING * b
@@ -99,11 +99,16 @@ def energy_budget(model, y: np.ndarray, aux: np.ndarray, t: np.ndarray) -> dict:
         dx, dy = aux[:, ab + A_DX], aux[:, ab + A_DY]
         balls += ball_set_potential_energy(dx, dy, y[:, off["cage"] + b], int(P[P_NB]), P[P_KRB], P[P_CLR])
         balls += 0.5 * P[P_K0] * (dx ** 2 + dy ** 2)          # the race's weak centring
+        o = off["outer"] + 4 * b
         if P[P_RIGID] < 0.5:
-            o = off["outer"] + 4 * b
             kinetic += 0.5 * P[P_MO] * (y[:, o + 2] ** 2 + y[:, o + 3] ** 2)
             support += 0.5 * P[P_KS] * (y[:, o] ** 2 + y[:, o + 1] ** 2)
             gravity += P[P_MO] * P[P_GRAV] * y[:, o + 1]
+        if P[P_RACE_MASS] > 0.5:                           # the inner race's own translation
+            r = off["race"] + 4 * b
+            vx, vy = y[:, o + 2] + y[:, r + 2], y[:, o + 3] + y[:, r + 3]   # outer race: 0 if rigid
+            kinetic += 0.5 * P[P_MI] * (vx ** 2 + vy ** 2)
+            gravity += P[P_MI] * P[P_GRAV] * (y[:, o + 1] + y[:, r + 1])
     z = y[:, off["z"]]
     kinetic += 0.5 * P[P_MTOT] * y[:, off["vz"]] ** 2
     axial = 0.5 * P[P_KZ] * np.maximum(np.abs(z) - P[P_ZGAP], 0.0) ** 2

@@ -35,12 +35,14 @@ from .. import bearing, contact, thrust
 from .layout import (A_DX, A_DY, A_FN, A_FT, A_FX, A_FY, A_FZ, A_ITER, A_PEN, A_QMAX,
                      A_THRUST, A_VSLIP, A_WDOT, AUX_PER_BEARING, P_CAGE, P_CLR, P_CS, P_CZ,
                      P_E, P_ECC, P_F0, P_F2, P_GRAV, P_JI, P_JP, P_KRB, P_KS, P_KZ, P_L, P_MAXPEN,
-                     P_MO, P_MTOT, P_MUK, P_MUS, P_NB, P_RI, P_RIGID, P_RS, P_VREG, P_ZGAP, P_AXIAL, P_K0)
+                     P_MO, P_MTOT, P_MUK, P_MUS, P_NB, P_RI, P_RIGID, P_RS, P_VREG, P_ZGAP, P_AXIAL, P_K0,
+                     P_AMB_GAP, P_RACE_MASS, P_MI)
 
 _jit = nb.njit(cache=True)
 normal_force = _jit(contact.normal_force)
 normal_force_derivative = _jit(contact.normal_force_derivative)
 friction_coefficient = _jit(contact.friction_coefficient)
+friction_coefficient_slope = _jit(contact.friction_coefficient_slope)
 slip_velocity = _jit(contact.slip_velocity)
 ball_set_force_stiffness = _jit(bearing.ball_set_force_stiffness)
 axial_contact_force = _jit(thrust.axial_contact_force)
@@ -49,16 +51,23 @@ NEWTON_MAX_ITER = 60
 # Newton stops once its step is below this: the error left is ~ step^2 / (2 penetration), under
 # 1e-12 of the force even at a 10 nm penetration, far below the integrator's tolerance
 NEWTON_STEP_TOL_M = 1e-11
+# the mu bracket stops at this residual of mu - mu(v): a friction-force error of 1e-10 fn
+MU_BRACKET_TOL = 1e-10
+MU_BRACKET_MAX_ITER = 200
 
 
-def contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy):
+def contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, mu_fixed):
     """Forces at race offset ``d``: residual, contact force, Jacobian blocks.
 
     Returns ``(rx, ry, fx, fy, fn, mu, v_slip, qmax, pen, a11, a12, a21, a22, kxx, kxy, kyy)``:
     the residual ``F_contact + F_balls`` on the race, the force ``(fx, fy)`` of the shaft on the
-    race, ``A = dF_contact/dc`` (c = u - d, mu frozen) and the ball-set stiffness ``K``, which
-    includes the small centring stiffness ``k0`` of the race in its clearance (``P_K0``): where
-    no ball is loaded the massless race would otherwise be undetermined.
+    race, ``A = dF_contact/dc`` (c = u - d) and the ball-set stiffness ``K``, which includes the
+    small centring stiffness ``k0`` of the race in its clearance (``P_K0``): where no ball is
+    loaded the massless race would otherwise be undetermined.
+
+    ``mu_fixed``: NaN to take ``mu`` from the friction law at the slip speed, which depends on
+    ``d`` through the contact normal (``A`` then carries ``fn t dmu/dc``); a number to hold ``mu``
+    at that value (the bracketing fallback of ``race_equilibrium``).
     """
     rs = P[P_RS]
     ri = P[P_RI]
@@ -70,7 +79,8 @@ def contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy):
     fn = normal_force(pen, P[P_E], P[P_L], gap)
     dfn = normal_force_derivative(pen, P[P_E], P[P_L], gap)
     vs = slip_velocity(nx, ny, vx, vy, w_s, w_i, rs, ri)
-    mu = friction_coefficient(vs, P[P_MUK], P[P_MUS], P[P_VREG])
+    law = math.isnan(mu_fixed)
+    mu = friction_coefficient(vs, P[P_MUK], P[P_MUS], P[P_VREG]) if law else mu_fixed
     fx = fn * (nx - mu * ny)
     fy = fn * (ny + mu * nx)
     bx, by, kxx, kxy, kyy, qmax = ball_set_force_stiffness(dx, dy, cage, int(P[P_NB]), P[P_KRB], P[P_CLR])
@@ -84,20 +94,79 @@ def contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy):
     b12 = (dfn - fr) * nx * ny
     b22 = dfn * ny * ny + fr * (1.0 - ny * ny)
     # A = (I + mu P90) B with P90 the +90 degree rotation (friction along t = P90 n)
-    return (fx + bx, fy + by, fx, fy, fn, mu, vs, qmax, pen,
-            b11 - mu * b12, b12 - mu * b22, b12 + mu * b11, b22 + mu * b12, kxx, kxy, kyy)
+    a11 = b11 - mu * b12
+    a12 = b12 - mu * b22
+    a21 = b12 + mu * b11
+    a22 = b22 + mu * b12
+    if law:
+        # + fn t (dmu/dv) (dv/dc): v = r . n + const with r = (vy, -vx), dn/dc = (I - n n^T) / rc
+        slope = fn * friction_coefficient_slope(vs, P[P_MUK], P[P_MUS], P[P_VREG]) / rc
+        rt = vy * nx - vx * ny
+        gx, gy = slope * (vy - rt * nx), slope * (-vx - rt * ny)
+        a11 -= ny * gx
+        a12 -= ny * gy
+        a21 += nx * gx
+        a22 += nx * gy
+    return (fx + bx, fy + by, fx, fy, fn, mu, vs, qmax, pen, a11, a12, a21, a22, kxx, kxy, kyy)
 
 
 contact_state = _jit(contact_state)
+
+
+def newton_offset(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, mu_fixed):
+    """Newton's method on ``F_contact(u - d) + F_balls(d) = 0`` from ``d = (dx, dy)``.
+
+    A backtracking line search on the residual (with a radial clearance only a few balls carry a
+    light load and the plain Newton step can cycle), and no step that opens the contact (the
+    residual is not smooth there). Returns ``(dx, dy, iterations)``, ``iterations < 0`` if it
+    did not converge.
+    """
+    gap = P[P_RI] - P[P_RS]
+    st = contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, mu_fixed)
+    for it in range(NEWTON_MAX_ITER):
+        rx, ry = st[0], st[1]
+        j11, j12, j21, j22 = st[9] + st[13], st[10] + st[14], st[11] + st[14], st[12] + st[15]
+        det = j11 * j22 - j12 * j21
+        if det == 0.0 or not math.isfinite(det):
+            break
+        sx = (j22 * rx - j12 * ry) / det
+        sy = (-j21 * rx + j11 * ry) / det
+        for _ in range(60):
+            ex, ey = ux - dx - sx, uy - dy - sy
+            if math.sqrt(ex * ex + ey * ey) > gap:
+                break
+            sx *= 0.5
+            sy *= 0.5
+        step = math.sqrt(sx * sx + sy * sy)
+        if step < NEWTON_STEP_TOL_M:
+            return dx + sx, dy + sy, it + 1
+        r0 = math.sqrt(rx * rx + ry * ry)
+        for _ in range(40):
+            trial = contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, dx + sx, dy + sy, mu_fixed)
+            if math.sqrt(trial[0] ** 2 + trial[1] ** 2) < r0 or step < NEWTON_STEP_TOL_M:
+                break
+            sx *= 0.5
+            sy *= 0.5
+            step *= 0.5
+        dx += sx
+        dy += sy
+        st = trial
+    return dx, dy, -NEWTON_MAX_ITER
+
+
+newton_offset = _jit(newton_offset)
 
 
 def race_equilibrium(ux, uy, vx, vy, w_s, w_i, cage, P, d0x, d0y):
     """Quasi-static inner race: offset ``d`` from the outer race where contact and ball forces balance.
 
     ``(ux, uy)``, ``(vx, vy)``: shaft centre minus outer-race centre, position and velocity;
-    ``d0``: warm start. Newton's method on ``F_contact(u - d) + F_balls(d) = 0`` with a
-    backtracking line search on the residual (with a radial clearance only a few balls carry a
-    light load and the plain Newton step can cycle). Returns ``(dx, dy, fx, fy, fn, mu, v_slip,
+    ``d0``: warm start. First Newton's method with the friction law in the Jacobian
+    (``newton_offset``). Where the slip speed sits on the kink of mu(v) at ``|v| = v_reg`` Newton
+    can cycle; then the friction coefficient itself is bracketed: for a fixed ``mu`` the offset
+    ``d(mu)`` is smooth, and ``h(mu) = mu - mu_law(v_slip(d(mu)))`` is continuous with
+    ``h(-mu_s) <= 0 <= h(mu_s)`` because the law is bounded by ``mu_s`` -- so a root exists and
+    the Illinois false-position iteration finds one. Returns ``(dx, dy, fx, fy, fn, mu, v_slip,
     qmax, penetration, iterations)``; ``(fx, fy)`` is the force on the race from the shaft (the
     shaft feels its negative); ``iterations < 0``: no convergence.
     """
@@ -115,45 +184,75 @@ def race_equilibrium(ux, uy, vx, vy, w_s, w_i, cage, P, d0x, d0y):
     cx, cy = ux - dx, uy - dy
     if math.sqrt(cx * cx + cy * cy) <= gap:
         dx, dy = 0.0, 0.0
-    st = contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy)
-    for it in range(NEWTON_MAX_ITER):
-        rx, ry = st[0], st[1]
-        a11, a12, a21, a22 = st[9], st[10], st[11], st[12]
-        j11, j12, j21, j22 = a11 + st[13], a12 + st[14], a21 + st[14], a22 + st[15]
-        det = j11 * j22 - j12 * j21
-        if det == 0.0 or not math.isfinite(det):
-            break
-        sx = (j22 * rx - j12 * ry) / det
-        sy = (-j21 * rx + j11 * ry) / det
-        # never step so far that the contact opens (the residual is not smooth there)
-        for _ in range(60):
-            ex, ey = ux - dx - sx, uy - dy - sy
-            if math.sqrt(ex * ex + ey * ey) > gap:
-                break
-            sx *= 0.5
-            sy *= 0.5
-        step = math.sqrt(sx * sx + sy * sy)
-        if step < NEWTON_STEP_TOL_M:
-            dx += sx
-            dy += sy
-            st = contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy)
-            return dx, dy, st[2], st[3], st[4], st[5], st[6], st[7], st[8], it + 1
-        # backtracking: accept the first step length that lowers the residual
-        r0 = math.sqrt(rx * rx + ry * ry)
-        for _ in range(40):
-            trial = contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, dx + sx, dy + sy)
-            if math.sqrt(trial[0] ** 2 + trial[1] ** 2) < r0 or step < NEWTON_STEP_TOL_M:
-                break
-            sx *= 0.5
-            sy *= 0.5
-            step *= 0.5
-        dx += sx
-        dy += sy
-        st = trial
-    return dx, dy, st[2], st[3], st[4], st[5], st[6], st[7], st[8], -1
+    ex, ey, its = newton_offset(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, math.nan)
+    if its > 0:
+        st = contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, ex, ey, math.nan)
+        return ex, ey, st[2], st[3], st[4], st[5], st[6], st[7], st[8], its
+    total = -its
+    mus = P[P_MUS]
+    lo, hi = -mus, mus
+    # h at the ends; each evaluation solves d(mu) by Newton with mu held
+    h_lo = h_hi = 0.0
+    for end in range(2):
+        m = lo if end == 0 else hi
+        ex, ey, k = newton_offset(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, m)
+        total += abs(k)
+        if k < 0:
+            return ex, ey, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -total
+        st = contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, ex, ey, m)
+        hv = m - friction_coefficient(st[6], P[P_MUK], mus, P[P_VREG])
+        if end == 0:
+            h_lo = hv
+        else:
+            h_hi = hv
+    side = 0
+    m = 0.0
+    for _ in range(MU_BRACKET_MAX_ITER):
+        if h_hi == h_lo:
+            m = 0.5 * (lo + hi)
+        else:
+            m = hi - h_hi * (hi - lo) / (h_hi - h_lo)
+        ex, ey, k = newton_offset(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, m)
+        total += abs(k)
+        if k < 0:
+            return ex, ey, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -total
+        dx, dy = ex, ey
+        st = contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, ex, ey, m)
+        hv = m - friction_coefficient(st[6], P[P_MUK], mus, P[P_VREG])
+        if abs(hv) < MU_BRACKET_TOL or hi - lo < MU_BRACKET_TOL:
+            return ex, ey, st[2], st[3], st[4], m, st[6], st[7], st[8], total
+        if hv < 0.0:          # Illinois: halve the stale end's h when the same end is kept twice
+            lo, h_lo = m, hv
+            if side == -1:
+                h_hi *= 0.5
+            side = -1
+        else:
+            hi, h_hi = m, hv
+            if side == 1:
+                h_lo *= 0.5
+            side = 1
+    return dx, dy, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -total
 
 
 race_equilibrium = _jit(race_equilibrium)
+
+
+def race_forces(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy):
+    """Inner race with mass: contact and ball-set forces at its (state) offset ``d``.
+
+    ``(vx, vy)``: shaft velocity relative to the inner race (its own translation included, so the
+    slip speed of Eqs. 10-11 is complete). Returns ``(dx, dy, fx, fy, fn, mu, v_slip, qmax,
+    penetration, bx, by)``: ``(fx, fy)`` the force of the shaft on the race, ``(bx, by)`` the
+    ball-set force on the race (with the centring ``k0``).
+    """
+    cx, cy = ux - dx, uy - dy
+    if cx * cx + cy * cy == 0.0:
+        cx = 1e-30
+    st = contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, ux - cx, uy - cy, math.nan)
+    return (dx, dy, st[2], st[3], st[4], st[5], st[6], st[7], st[8], st[0] - st[2], st[1] - st[3])
+
+
+race_forces = _jit(race_forces)
 
 
 @nb.njit(cache=True)
@@ -174,7 +273,9 @@ def rhs(t, y, P, phi, kd, dd, G, grav, ux, uy, warm, out, aux):
     iout = 2 * N + 6
     iz = 2 * N + 14
     iwork = 2 * N + 18
+    irace = 2 * N + 20
     status = 0
+    race_mass = P[P_RACE_MASS] > 0.5
     w = y[iw]
     torque = 0.0
     rigid = P[P_RIGID] > 0.5
@@ -197,13 +298,25 @@ def rhs(t, y, P, phi, kd, dd, G, grav, ux, uy, warm, out, aux):
         else:
             ox, oy, ovx, ovy = y[o], y[o + 1], y[o + 2], y[o + 3]
         wi = y[iwi + b]
-        dx, dy, fx, fy, fn, mu, vs, qmax, pen, it = race_equilibrium(
-            sx - ox, sy - oy, svx - ovx, svy - ovy, w, wi, y[icage + b], P, warm[b, 0], warm[b, 1])
-        if it < 0:
-            status = 1
+        ir = irace + 4 * b
+        # force on the outer race from the inner race's balls: with a massless inner race the
+        # contact force passes straight through
+        if race_mass:
+            dx, dy, fx, fy, fn, mu, vs, qmax, pen, bx, by = race_forces(
+                sx - ox, sy - oy, svx - ovx - y[ir + 2], svy - ovy - y[ir + 3], w, wi, y[icage + b], P,
+                y[ir], y[ir + 1])
+            it = 0
+            tx, ty = -bx, -by
         else:
-            warm[b, 0] = dx
-            warm[b, 1] = dy
+            dx, dy, fx, fy, fn, mu, vs, qmax, pen, it = race_equilibrium(
+                sx - ox, sy - oy, svx - ovx, svy - ovy, w, wi, y[icage + b], P, warm[b, 0], warm[b, 1])
+            if it < 0:
+                status = 1
+            else:
+                warm[b, 0] = dx
+                warm[b, 1] = dy
+            tx, ty = fx, fy
+            bx, by = -fx, -fy
         if b == 0:
             fsx0, fsy0 = -fx, -fy
         else:
@@ -218,9 +331,17 @@ def rhs(t, y, P, phi, kd, dd, G, grav, ux, uy, warm, out, aux):
         else:
             out[o] = ovx
             out[o + 1] = ovy
-            out[o + 2] = (fx - P[P_KS] * ox - P[P_CS] * ovx) / P[P_MO]
-            out[o + 3] = (fy - P[P_KS] * oy - P[P_CS] * ovy) / P[P_MO] - P[P_GRAV]
+            out[o + 2] = (tx - P[P_KS] * ox - P[P_CS] * ovx) / P[P_MO]
+            out[o + 3] = (ty - P[P_KS] * oy - P[P_CS] * ovy) / P[P_MO] - P[P_GRAV]
             wdiss += P[P_CS] * (ovx * ovx + ovy * ovy)
+        if race_mass:
+            # m_i (o'' + d'') = F_contact + F_balls - m_i g, with d the offset from the outer race
+            out[ir] = y[ir + 2]
+            out[ir + 1] = y[ir + 3]
+            out[ir + 2] = (fx + bx) / P[P_MI] - out[o + 2]
+            out[ir + 3] = (fy + by) / P[P_MI] - P[P_GRAV] - out[o + 3]
+        else:
+            out[ir] = out[ir + 1] = out[ir + 2] = out[ir + 3] = 0.0
         ab = AUX_PER_BEARING * b
         aux[ab + A_FN] = fn
         aux[ab + A_FT] = ft
@@ -289,19 +410,22 @@ _A[5, :5] = [9017 / 3168, -355 / 33, 46732 / 5247, 49 / 176, -5103 / 18656]
 _A[6, :6] = [35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84]
 _E = np.array([71 / 57600, 0.0, -71 / 16695, 71 / 1920, -17253 / 339200, 22 / 525, -1 / 40])
 
-# integrator exit codes
-DONE, BUFFER_FULL, FAIL_NONFINITE, FAIL_STEP, FAIL_NEWTON, FAIL_PENETRATION = 0, 1, 2, 3, 4, 5
+# integrator exit codes: numerical failures (FAIL_*) and physical ends of a drop (STOP_*)
+DONE, BUFFER_FULL, FAIL_NONFINITE, FAIL_STEP, FAIL_NEWTON, STOP_PENETRATION, STOP_AMB = 0, 1, 2, 3, 4, 5, 6
 
 
 @nb.njit(cache=True)
 def integrate(y, t, t_end, h, rtol, atol, P, phi, kd, dd, G, grav, ux, uy, warm,
-              k1, aux1, rec_t, rec_y, rec_aux, stats, h_min, h_max, CA, CC, CE):
+              k1, aux1, rec_t, rec_y, rec_aux, stats, h_min, h_max, CA, CC, CE, phi_amb):
     """Advance ``y`` from ``t`` towards ``t_end`` with error-controlled DOPRI5 steps.
 
     ``k1``/``aux1`` hold the derivative and outputs at ``(t, y)`` (first-same-as-last).
     ``h_max`` keeps the explicit method inside its stability region for the stiffest kept mode
     (an unstable mode below ``atol`` would grow unseen by the error estimate).
-    Every accepted step is recorded in ``rec_*`` until the buffers are full. ``stats`` counts
+    Every accepted step is recorded in ``rec_*`` until the buffers are full. After each accepted
+    step the drop ends (``STOP_AMB``) if the shaft has reached the magnetic bearing's air gap
+    ``P_AMB_GAP`` at an AMB node (rows of ``phi_amb``: x, y at AMB1, AMB2), or (``STOP_PENETRATION``)
+    if a shaft/race penetration exceeds the stated limit ``P_MAXPEN``. ``stats`` counts
     [accepted, rejected, rhs calls, inner-race Newton iterations over all calls]. Returns ``(code, t, h, n_recorded)``.
     """
     n = y.shape[0]
@@ -365,10 +489,14 @@ def integrate(y, t, t_end, h, rtol, atol, P, phi, kd, dd, G, grav, ux, uy, warm,
             rec_aux[nrec, :] = aux1
             nrec += 1
             reject_streak = 0
-            if aux1[AUX_PER_BEARING * 0 + A_PEN] > P[P_MAXPEN] or aux1[AUX_PER_BEARING + A_PEN] > P[P_MAXPEN]:
+            if aux1[A_PEN] > P[P_MAXPEN] or aux1[AUX_PER_BEARING + A_PEN] > P[P_MAXPEN]:
                 for i in range(n):
                     k1[i] = K[0, i]
-                return FAIL_PENETRATION, t, h, nrec
+                return STOP_PENETRATION, t, h, nrec
+            if amb_gap_reached(y, phi_amb, P[P_AMB_GAP]):
+                for i in range(n):
+                    k1[i] = K[0, i]
+                return STOP_AMB, t, h, nrec
             fac = 0.9 * err ** -0.2 if err > 1e-10 else 5.0
             h *= min(5.0, max(0.2, fac))
         else:
@@ -387,6 +515,21 @@ def integrate(y, t, t_end, h, rtol, atol, P, phi, kd, dd, G, grav, ux, uy, warm,
     for i in range(n):
         k1[i] = K[0, i]
     return DONE, t, h, nrec
+
+
+@nb.njit(cache=True)
+def amb_gap_reached(y, phi_amb, gap):
+    """True if the shaft's radial displacement at either AMB node has reached ``gap``."""
+    N = phi_amb.shape[1]
+    for b in range(2):
+        x = 0.0
+        yy = 0.0
+        for k in range(N):
+            x += phi_amb[2 * b, k] * y[k]
+            yy += phi_amb[2 * b + 1, k] * y[k]
+        if x * x + yy * yy >= gap * gap:
+            return True
+    return False
 
 
 def tableau():

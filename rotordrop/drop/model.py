@@ -15,14 +15,17 @@ from .. import bearing, fe, support, thrust
 from ..params import GRAVITY_M_S2  # re-exported: the tests import it from here
 from .layout import (N_PARAMS, P_CAGE, P_CLR, P_CS, P_CZ, P_E, P_ECC, P_F0, P_F2, P_GRAV, P_JI,
                      P_JP, P_KRB, P_KS, P_KZ, P_L, P_MAXPEN, P_MO, P_MTOT, P_MUK, P_MUS, P_NB,
-                     P_RI, P_RIGID, P_RS, P_VREG, P_ZGAP, P_AXIAL, P_K0, n_states, offsets)
+                     P_RI, P_RIGID, P_RS, P_VREG, P_ZGAP, P_AXIAL, P_K0, P_AMB_GAP, P_RACE_MASS, P_MI,
+                     n_states, offsets)
 
 
 @dataclass(frozen=True)
 class DropModel:
-    """Arrays of one case. ``phi`` rows: x1, y1, x2, y2 at the TDB nodes (modal -> physical)."""
+    """Arrays of one case. ``phi`` rows: x1, y1, x2, y2 at the TDB nodes (modal -> physical);
+    ``phi_amb`` the same at the AMB nodes."""
     P: np.ndarray
     phi: np.ndarray
+    phi_amb: np.ndarray
     kd: np.ndarray
     dd: np.ndarray
     G: np.ndarray
@@ -55,6 +58,7 @@ def build_model(case) -> DropModel:
     basis = fe.modal_reduction(rotor, case.n_modes, residual_nodes=residual)   # None: the 5 kHz rule
     N = basis.phi.shape[1]
     phi = np.vstack([basis.phi[rotor.dof(node, d)] for node in m.rotor.tdb_nodes for d in ("x", "y")])
+    phi_amb = np.vstack([basis.phi[rotor.dof(node, d)] for node in m.rotor.amb_nodes for d in ("x", "y")])
     kd = np.ascontiguousarray(np.diag(basis.K)).copy()
     dd = np.ascontiguousarray(np.diag(fe.modal_damping(basis, case.modal_damping_ratio))).copy()
     G = np.ascontiguousarray(basis.G) if case.gyroscopic else np.zeros((N, N))
@@ -94,10 +98,13 @@ def build_model(case) -> DropModel:
     P[P_MTOT] = rotor.mass_kg
     P[P_AXIAL] = 1.0 if case.axial else 0.0
     P[P_CAGE] = bearing.cage_speed(1.0, 0.0, b.ball_diameter_m, b.pitch_diameter_m, alpha)  # per unit race speed
-    P[P_MAXPEN] = case.max_penetration_m
+    P[P_MAXPEN] = math.inf if case.max_penetration_m is None else case.max_penetration_m
     P[P_K0] = b.race_centering_stiffness_N_m
+    P[P_AMB_GAP] = case.amb_air_gap_m
+    P[P_RACE_MASS] = 1.0 if case.race_mass else 0.0
+    P[P_MI] = b.inner_race_mass_kg
     y0, atol = initial_state(case, N, P, rotor)
-    return DropModel(P=P, phi=np.ascontiguousarray(phi), kd=kd, dd=dd, G=G, grav=grav, ux=ux, uy=uy,
+    return DropModel(P=P, phi=np.ascontiguousarray(phi), phi_amb=np.ascontiguousarray(phi_amb), kd=kd, dd=dd, G=G, grav=grav, ux=ux, uy=uy,
                      atol=atol, y0=y0, basis=basis, rotor=rotor, support=sup)
 
 
@@ -113,7 +120,12 @@ def initial_state(case, N, P, rotor):
     y[off["w"]] = case.omega0_rad_s
     if P[P_RIGID] < 0.5:
         for b in range(2):
-            y[off["outer"] + 4 * b + 1] = -P[P_MO] * P[P_GRAV] / P[P_KS]
+            y[off["outer"] + 4 * b + 1] = -(P[P_MO] + P[P_MI] * P[P_RACE_MASS]) * P[P_GRAV] / P[P_KS]
+    if case.race_mass:
+        # each inner race rests on its balls under its own weight
+        sag = bearing.static_deflection(case.machine.bearing, P[P_MI] * P[P_GRAV], k_rb=P[P_KRB])[1]
+        for b in range(2):
+            y[off["race"] + 4 * b + 1] = sag
     atol = np.empty_like(y)
     scale = math.sqrt(rotor.mass_kg)          # modal coordinate of a rigid translation of 1 m
     rate = 1e4
@@ -130,4 +142,8 @@ def initial_state(case, N, P, rotor):
     atol[off["z"]] = case.atol_m
     atol[off["vz"]] = case.atol_m * rate
     atol[off["wfric"]:off["wfric"] + 4] = 1e30      # work bookkeeping only: not error-controlled
+    for b in range(2):
+        o = off["race"] + 4 * b
+        atol[o:o + 2] = case.atol_m
+        atol[o + 2:o + 4] = case.atol_m * rate
     return y, atol

@@ -61,7 +61,10 @@ class DropResult:
     ``rotor_speed_rad_s`` (n,); ``race_speed_rad_s`` (n, 2); ``outer_race_m`` (n, 2, 2);
     ``race_offset_m`` (n, 2, 2) inner race relative to outer race; ``axial_displacement_m``,
     ``axial_force_N``, ``thrust_N`` (n,); ``energy`` dict of (n,) arrays [J]; ``stats`` integrator
-    counts; ``meta`` the case fields, package versions and wall time.
+    counts; ``meta`` the case fields, package versions and wall time; ``amb_displacement_m``
+    (n, 2, 2) shaft x/y at AMB1/AMB2; ``stopped``: None for a full run, else the sentence saying
+    which physical limit ended the drop and when; ``events``: dicts of flagged conditions the drop
+    went on through (a static ball overload, with its time and a ``sentence``).
     """
     t: np.ndarray
     displacement_m: np.ndarray
@@ -79,6 +82,9 @@ class DropResult:
     energy: dict = field(default_factory=dict)
     stats: dict = field(default_factory=dict)
     meta: dict = field(default_factory=dict)
+    amb_displacement_m: np.ndarray | None = None
+    stopped: str | None = None
+    events: list = field(default_factory=list)
 
     def impact_peaks(self, window_s: float = IMPACT_WINDOW_S) -> np.ndarray:
         """Peak contact force per TDB [N] over the first ``window_s`` (the impact phase)."""
@@ -110,8 +116,11 @@ class DropResult:
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
         arrays = {k: getattr(self, k) for k in self._ARRAYS}
+        if self.amb_displacement_m is not None:
+            arrays["amb_displacement_m"] = self.amb_displacement_m
         arrays.update({f"energy__{k}": v for k, v in self.energy.items()})
-        meta = json.dumps({"stats": self.stats, "meta": self.meta}, default=_jsonable)
+        meta = json.dumps({"stats": self.stats, "meta": self.meta, "stopped": self.stopped,
+                           "events": self.events}, default=_jsonable)
         # uncompressed: float histories shrink by only ~30 % and zlib costs as much time as the drop
         np.savez(path, __meta__=np.array(meta), **arrays)
         return path
@@ -121,8 +130,11 @@ class DropResult:
         with np.load(Path(path), allow_pickle=False) as z:
             meta = json.loads(str(z["__meta__"]))
             kw = {k: z[k] for k in cls._ARRAYS}
+            if "amb_displacement_m" in z.files:
+                kw["amb_displacement_m"] = z["amb_displacement_m"]
             energy = {k.split("__", 1)[1]: z[k] for k in z.files if k.startswith("energy__")}
-        return cls(**kw, energy=energy, stats=meta["stats"], meta=meta["meta"])
+        return cls(**kw, energy=energy, stats=meta["stats"], meta=meta["meta"],
+                   stopped=meta.get("stopped"), events=meta.get("events", []))
 
 
 def _jsonable(obj):

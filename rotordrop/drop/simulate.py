@@ -1,9 +1,12 @@
 """``simulate(case)``: integrate one drop with the compiled kernel and return a ``DropResult``.
 
 The integration runs in chunks of simulated time so that a progress bar can follow it; every
-accepted step is recorded. A failure (non-finite state, step-size underflow, a race equilibrium
-that does not converge, runaway penetration) raises ``SimulationError`` with the time, the reason
-and the history up to that point; nothing is returned half-done.
+accepted step is recorded. A drop ends early only for a physical reason -- the shaft reaches the
+magnetic bearing's air gap at an AMB node, or a penetration passes a limit the case states -- and
+then returns its ``DropResult`` with ``stopped`` saying why and when. A ball load beyond the ISO 76
+static limit is flagged in ``DropResult.events`` and the drop goes on. A numerical failure
+(non-finite state, step-size underflow, a race equilibrium that does not converge) raises
+``SimulationError`` with the time, the reason and the history up to that point.
 """
 from __future__ import annotations
 
@@ -14,13 +17,12 @@ import numpy as np
 
 from .case import DropCase
 from .energy import energy_budget
-from .layout import (A_DX, A_DY, A_FN, A_FT, A_FZ, A_QMAX, A_THRUST, A_VSLIP, AUX_PER_BEARING,
+from .layout import (A_DX, A_DY, A_FN, A_FT, A_FZ, A_PEN, A_QMAX, A_THRUST, A_VSLIP, AUX_PER_BEARING,
                      N_AUX, offsets)
 from .model import build_model
 from .result import DropResult, SimulationError
 
-_REASONS = {2: "non-finite state", 3: "step size underflow", 4: "inner-race equilibrium did not converge",
-            5: "runaway penetration (shaft/race penetration above max_penetration_m)"}
+_FAILURES = {2: "non-finite state", 3: "step size underflow", 4: "inner-race equilibrium did not converge"}
 H_MIN_S = 1e-12
 BUFFER_ROWS = 4000          # a flush (and progress update) every 4000 accepted steps
 
@@ -62,12 +64,14 @@ def simulate(case: DropCase | None = None, progress: bool = False, chunks: int =
     """
     case = DropCase() if case is None else case
     model = build_model(case)
-    return _assemble(case, model, *integrate_history(case, model, progress, chunks))
+    *history, stop = integrate_history(case, model, progress, chunks)
+    return _assemble(case, model, *history, stopped=stop)
 
 
 def integrate_history(case, model, progress=False, chunks=1) -> tuple:
-    """Run the kernel on ``model``: ``(t, y, aux, stats, wall_s)`` at t = 0 and every accepted step.
+    """Run the kernel on ``model``: ``(t, y, aux, stats, wall_s, stopped)`` at t = 0 and every accepted step.
 
+    ``stopped`` is None for a full run, else the sentence saying which physical limit ended it.
     Raises ``SimulationError`` (with the assembled history so far) if the integration fails.
     """
     from . import kernel
@@ -101,25 +105,62 @@ def integrate_history(case, model, progress=False, chunks=1) -> tuple:
         for t_stop in edges:
             while t < t_stop:
                 code, t_new, h, nrec = kernel.integrate(y, t, t_stop, h, case.rtol, model.atol, *args, k1, aux1,
-                                                        rec_t, rec_y, rec_aux, stats, H_MIN_S, h_max, A, C, E)
+                                                        rec_t, rec_y, rec_aux, stats, H_MIN_S, h_max, A, C, E,
+                                                        model.phi_amb)
                 ts.append(rec_t[:nrec].copy())
                 ys.append(rec_y[:nrec].copy())
                 auxs.append(rec_aux[:nrec].copy())
                 if bar is not None:
                     bar.update(t_new - t)
                 t = t_new
+                if code in (kernel.STOP_AMB, kernel.STOP_PENETRATION):
+                    return (*history(), _stop_sentence(code, case, model, y, aux1, t))
                 if code not in (kernel.DONE, kernel.BUFFER_FULL):
-                    raise SimulationError(t, f"{_REASONS[code]} (step {h:.3g} s)", _assemble(case, model, *history()))
+                    raise SimulationError(t, f"{_FAILURES[code]} (step {h:.3g} s)", _assemble(case, model, *history()))
     finally:
         if bar is not None:
             bar.close()
-    return history()
+    return (*history(), None)
 
 
-def _assemble(case, model, t, y, aux, stats, wall_s) -> DropResult:
+def _stop_sentence(code, case, model, y, aux, t) -> str:
+    """Which physical limit ended the drop, where and when."""
+    from . import kernel
+    m = case.machine.rotor
+    if code == kernel.STOP_AMB:
+        xy = (model.phi_amb @ y[:model.n_modal]).reshape(2, 2)
+        b = int(np.argmax(np.hypot(xy[:, 0], xy[:, 1])))
+        node = m.amb_nodes[b]
+        return (f"the shaft reached the magnetic bearing's air gap ({case.amb_air_gap_m * 1e3:.3g} mm) at AMB{b + 1} "
+                f"(node {node}, the paper's node {node + 1}) at t = {t * 1e3:.2f} ms")
+    pen = [aux[AUX_PER_BEARING * b + A_PEN] for b in range(2)]
+    b = int(np.argmax(pen))
+    return (f"the shaft/race penetration at TDB{b + 1} ({pen[b] * 1e6:.3g} um) passed the stated limit "
+            f"max_penetration_m = {case.max_penetration_m:g} m at t = {t * 1e3:.2f} ms")
+
+
+def _overload_events(case, t, qmax) -> list:
+    """First time each TDB's most loaded ball passes the ISO 76 static limit (a dent, not an end)."""
+    from ..bearing import static_limit_ball_load
+    q0 = static_limit_ball_load(case.machine.bearing)
+    events = []
+    for b in range(2):
+        over = np.nonzero(qmax[:, b] > q0)[0]
+        if over.size:
+            k = over[0]
+            events.append({"kind": "static_overload", "tdb": b + 1, "t_s": float(t[k]),
+                           "max_ball_load_N": float(qmax[:, b].max()), "limit_N": q0,
+                           "sentence": f"TDB{b + 1}: a ball load passed the ISO 76 static limit {q0:.0f} N "
+                                       f"(4200 MPa) at t = {t[k] * 1e3:.2f} ms (peak {qmax[:, b].max():.0f} N); "
+                                       "the raceway dents, the drop goes on"})
+    return events
+
+
+def _assemble(case, model, t, y, aux, stats, wall_s, stopped=None) -> DropResult:
     N = model.n_modal
     off = offsets(N)
     disp = np.einsum("rk,nk->nr", model.phi, y[:, :N]).reshape(-1, 2, 2)
+    amb = np.einsum("rk,nk->nr", model.phi_amb, y[:, :N]).reshape(-1, 2, 2)
     blk = [AUX_PER_BEARING * b for b in range(2)]
     col = lambda i: np.stack([aux[:, b + i] for b in blk], axis=1)  # noqa: E731
     outer = np.stack([y[:, off["outer"] + 4 * b: off["outer"] + 4 * b + 2] for b in range(2)], axis=1)
@@ -132,5 +173,6 @@ def _assemble(case, model, t, y, aux, stats, wall_s) -> DropResult:
         race_speed_rad_s=y[:, off["wi"]:off["wi"] + 2].copy(), outer_race_m=outer, race_offset_m=offset,
         axial_displacement_m=y[:, off["z"]].copy(), axial_force_N=aux[:, A_FZ].copy(),
         thrust_N=aux[:, A_THRUST].copy(), energy=energy_budget(model, y, aux, t), stats=st,
+        amb_displacement_m=amb, stopped=stopped, events=_overload_events(case, t, col(A_QMAX)),
         meta={"case": case.as_dict(), "versions": _versions(), "support": vars(model.support)
               if hasattr(model.support, "__dict__") else str(model.support)})
