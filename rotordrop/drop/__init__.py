@@ -6,7 +6,12 @@
 ((2, 2), True)
 """
 from .case import DropCase, load_case
+from .diagnostics import (Classification, ContactEvent, SpeedLoss, classify, contact_events,
+                          first_impact, impact_peak, rolling_time, speed_loss, summary_row,
+                          whirl_indicators)
 from .result import DropResult, SimulationError
 from .simulate import simulate
 
-__all__ = ["DropCase", "DropResult", "SimulationError", "simulate", "load_case"]
+__all__ = ["DropCase", "DropResult", "SimulationError", "simulate", "load_case",
+           "classify", "Classification", "whirl_indicators", "impact_peak", "contact_events",
+           "ContactEvent", "first_impact", "rolling_time", "speed_loss", "SpeedLoss", "summary_row"]

@@ -81,8 +81,10 @@ class DropResult:
     meta: dict = field(default_factory=dict)
 
     def impact_peaks(self, window_s: float = IMPACT_WINDOW_S) -> np.ndarray:
-        """Peak contact force per TDB [N] over the first ``window_s`` (the impact phase)."""
-        return self.contact_force_N[self.t <= window_s].max(axis=0)
+        """Peak contact force per TDB [N] over the first ``window_s`` (the impact phase), refined
+        between steps: ``drop.diagnostics.impact_peak``, the one definition."""
+        from .diagnostics import impact_peak  # deferred: diagnostics imports this module
+        return impact_peak(self, window_s)
 
     def peaks(self) -> dict:
         """Peak quantities per TDB (forces refined between steps; displacements as recorded)."""

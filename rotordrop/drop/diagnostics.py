@@ -1,0 +1,549 @@
+"""Reading a recorded drop: impacts, contact events, rolling, spin-down and the whirl regime.
+
+Every function takes a :class:`~rotordrop.drop.result.DropResult` and only reads it. The samples
+are the integrator's accepted adaptive steps (about 1-50 us), so they are unequally spaced: time
+averages and time fractions here are trapezoid integrals over ``t``, never plain sample means.
+
+The regime of a TDB (:func:`classify`) is read from the **orbit**, the shaft centre relative to
+the outer race, ``displacement_m[:, b] - outer_race_m[:, b]``, over the last half of the run:
+
+* ``"no_contact"``: the journal never touched the race;
+* ``"forward_whirl"`` / ``"backward_whirl"``: the orbit turns with / against the spin at a
+  sustained rate while mostly in contact (dry-friction whirl is a rub);
+* ``"rolling"``: in (nearly) continuous contact without such a whirl, e.g. rocking at the bottom
+  of the race while the inner race rolls with the shaft;
+* ``"bouncing"``: everything else (repeated impacts and flights across the clearance).
+
+>>> import numpy as np
+>>> t = np.linspace(0.0, 0.2, 4001)
+>>> spin = 1885.0                                       # 18000 rpm
+>>> psi = -0.4 * spin * t                               # the orbit turns at -0.4 x spin
+>>> orbit = 1e-4 * np.column_stack([np.cos(psi), np.sin(psi)])
+>>> c = classify(synthetic_result(t, orbit, np.full(t.size, 500.0), spin))
+>>> c.label, [round(r, 6) for r in c.whirl_speed_ratio]
+(('backward_whirl', 'backward_whirl'), [-0.4, -0.4])
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+
+from .result import IMPACT_WINDOW_S, DropResult, refined_peak
+
+__all__ = ["LABELS", "WHIRL_RATIO_MIN", "WHIRL_REVOLUTIONS_MIN", "WHIRL_CONTACT_FRACTION_MIN",
+           "ROLLING_CONTACT_FRACTION_MIN", "ROLLING_SLIP_TOL_M_S", "Classification", "ContactEvent",
+           "SpeedLoss", "classify", "whirl_indicators", "impact_peak", "contact_events",
+           "first_impact", "rolling_time", "speed_loss", "summary_row", "synthetic_result"]
+
+LABELS = ("no_contact", "bouncing", "rolling", "forward_whirl", "backward_whirl")
+
+#: |whirl speed / spin speed| from which a sustained orbit counts as whirl. Dry-friction backward
+#: whirl runs at about -0.4 x spin (issue table) and synchronous forward whirl at +1; the
+#: reference drop's journals rock at the bottom of the race and drift by a fraction of a turn
+#: per second, |ratio| ~ 1e-4. 0.05 sits an order of magnitude from both.
+WHIRL_RATIO_MIN = 0.05
+
+#: net turns of the orbit angle over the window a whirl must make: a whirl goes all the way round
+#: the clearance; rocking and bouncing swing through part of a turn. Matters for short runs, where
+#: a fraction of a turn alone would give a large ratio (at 1885 rad/s, 0.05 x spin is one turn in
+#: 67 ms).
+WHIRL_REVOLUTIONS_MIN = 1.0
+
+#: time fraction in contact over the window a whirl needs: friction whirl is driven by the rub,
+#: so the journal stays on the race most of the time; a shaft that crosses the clearance in
+#: flight between impacts is bouncing, whatever its orbit angle does.
+WHIRL_CONTACT_FRACTION_MIN = 0.5
+
+#: time fraction in contact over the window for "rolling": continuous contact, allowing the
+#: micro-separations of a journal rocking at the bottom of the race (10 % of the time).
+ROLLING_CONTACT_FRACTION_MIN = 0.9
+
+#: slip-speed tolerance of :func:`rolling_time` when the result does not record the case's
+#: friction stick band ``slip_velocity_reg_m_s``; the paper machine's band is of this order.
+ROLLING_SLIP_TOL_M_S = 0.05
+
+
+@dataclass(frozen=True)
+class Classification:
+    """Regime of each TDB over the last half of a drop, and the indicators behind it.
+
+    Every attribute is a tuple with one entry per TDB (TDB1, TDB2), except ``window_start_s``.
+
+    Attributes
+    ----------
+    label : tuple of str
+        One of :data:`LABELS`.
+    whirl_speed_ratio : tuple of float or None
+        Mean whirl angular speed / mean spin speed over the window (negative = backward);
+        None if the rotor does not spin (mean spin speed 0).
+    whirl_speed_rad_s : tuple of float
+        Mean angular speed of the orbit angle over the window [rad/s].
+    whirl_revolutions : tuple of float
+        Net turns of the orbit angle over the window (signed).
+    contact_fraction : tuple of float
+        Fraction of the window's time with contact force > 0.
+    mean_orbit_radius_m : tuple of float
+        Time-mean distance of the shaft centre from the outer-race centre [m].
+    window_start_s : float
+        Start of the window (the middle of the run) [s]; it ends at ``t[-1]``.
+    """
+    label: tuple
+    whirl_speed_ratio: tuple
+    whirl_speed_rad_s: tuple
+    whirl_revolutions: tuple
+    contact_fraction: tuple
+    mean_orbit_radius_m: tuple
+    window_start_s: float
+
+
+@dataclass(frozen=True)
+class ContactEvent:
+    """One contact event: a contiguous run of samples with contact force > 0.
+
+    ``start_s`` is the first sample in contact and ``end_s`` the first sample out of contact
+    after it (``t[-1]`` if the run ends in contact), so both are resolved to one step.
+    ``peak_N`` at ``peak_time_s`` is refined between steps by
+    :func:`~rotordrop.drop.result.refined_peak`.
+    """
+    start_s: float
+    end_s: float
+    peak_N: float
+    peak_time_s: float
+
+    @property
+    def duration_s(self) -> float:
+        """Length of the event [s]."""
+        return self.end_s - self.start_s
+
+
+class SpeedLoss(NamedTuple):
+    """Rotor spin-speed loss over a run: ``loss_rad_s`` and ``fraction`` of the initial speed
+    (None for a rotor that starts at rest)."""
+    loss_rad_s: float
+    fraction: float | None
+
+
+def _check_result(result) -> int:
+    """Number of samples of ``result``, after checking it is a history the diagnostics can read."""
+    t = np.asarray(result.t)
+    n = t.shape[0] if t.ndim == 1 else -1
+    if n < 2:
+        raise ValueError(f"result.t has shape {t.shape}; diagnostics need a history of shape (n,) "
+                         "with n >= 2 samples")
+    if not np.all(np.diff(t) > 0):
+        raise ValueError("result.t must be strictly increasing (one row per accepted step)")
+    for name, shape in (("contact_force_N", (n, 2)), ("displacement_m", (n, 2, 2)),
+                        ("outer_race_m", (n, 2, 2)), ("rotor_speed_rad_s", (n,))):
+        got = np.shape(getattr(result, name))
+        if got != shape:
+            raise ValueError(f"result.{name} has shape {got}; expected {shape} for {n} samples")
+    return n
+
+
+def _check_tdb(b) -> int:
+    if isinstance(b, bool) or not isinstance(b, (int, np.integer)) or b not in (0, 1):
+        raise ValueError(f"b = {b!r} is not a TDB index; accepted: 0 (TDB1) or 1 (TDB2)")
+    return int(b)
+
+
+def _check_positive(name: str, value) -> float:
+    if not isinstance(value, (int, float, np.integer, np.floating)) or not math.isfinite(value) \
+            or value <= 0:
+        raise ValueError(f"{name} = {value!r} must be a finite number > 0")
+    return float(value)
+
+
+def _window(t: np.ndarray) -> np.ndarray:
+    """Mask of the last half of the run, t >= (t[0] + t[-1]) / 2."""
+    return t >= 0.5 * (t[0] + t[-1])
+
+
+def _time_fraction(t: np.ndarray, indicator: np.ndarray) -> float:
+    """Time fraction where a 0/1 indicator holds, by trapezoids over unequal steps."""
+    return float(np.trapezoid(indicator.astype(float), t) / (t[-1] - t[0]))
+
+
+def whirl_indicators(result, b: int) -> dict:
+    """Whirl indicators of TDB ``b`` over the last half of the run (the basis of :func:`classify`).
+
+    Parameters
+    ----------
+    result : DropResult
+    b : int
+        TDB index, 0 (TDB1) or 1 (TDB2).
+
+    Returns
+    -------
+    dict
+        ``whirl_speed_ratio`` (float, or None when the mean spin speed is 0),
+        ``whirl_speed_rad_s``, ``whirl_revolutions``, ``contact_fraction``,
+        ``mean_orbit_radius_m`` (floats) and ``ever_in_contact`` (bool, over the whole run).
+
+    Examples
+    --------
+    A forward orbit at half the spin speed, on a grid that gets finer towards the end:
+
+    >>> t = 0.3 * np.linspace(0.0, 1.0, 6001) ** 0.5
+    >>> psi = 0.5 * 1885.0 * t
+    >>> orbit = 1e-4 * np.column_stack([np.cos(psi), np.sin(psi)])
+    >>> w = whirl_indicators(synthetic_result(t, orbit, np.full(t.size, 1.0), 1885.0), 0)
+    >>> round(w["whirl_speed_ratio"], 6), round(w["whirl_revolutions"], 2), w["contact_fraction"]
+    (0.5, 22.5, 1.0)
+    """
+    _check_result(result)
+    b = _check_tdb(b)
+    t = np.asarray(result.t, dtype=float)
+    force = np.asarray(result.contact_force_N, dtype=float)[:, b]
+    orbit = (np.asarray(result.displacement_m, dtype=float)[:, b, :]
+             - np.asarray(result.outer_race_m, dtype=float)[:, b, :])
+    w = _window(t)
+    tw = t[w]
+    elapsed = tw[-1] - tw[0]
+    # unwrap assumes the angle moves by less than pi between samples: the adaptive steps are
+    # 1-50 us and a whirl is at most a few hundred Hz (<= 0.1 rad per step), so it holds; where
+    # the orbit passes through the centre the angle jumps by ~pi and unwrap may count a spurious
+    # half turn, which is why a whirl also needs contact (WHIRL_CONTACT_FRACTION_MIN).
+    psi = np.unwrap(np.arctan2(orbit[w, 1], orbit[w, 0]))
+    turned = float(psi[-1] - psi[0])
+    elapsed = float(elapsed)
+    whirl_speed = turned / elapsed
+    mean_spin = float(np.trapezoid(np.asarray(result.rotor_speed_rad_s, dtype=float)[w], tw)) / elapsed
+    ratio = whirl_speed / mean_spin if mean_spin != 0.0 else None
+    return {
+        "whirl_speed_ratio": ratio,
+        "whirl_speed_rad_s": whirl_speed,
+        "whirl_revolutions": turned / (2 * math.pi),
+        "contact_fraction": _time_fraction(tw, force[w] > 0),
+        "mean_orbit_radius_m": float(np.trapezoid(np.hypot(orbit[w, 0], orbit[w, 1]), tw) / elapsed),
+        "ever_in_contact": bool(np.any(force > 0)),
+    }
+
+
+def _label(ind: dict) -> str:
+    if not ind["ever_in_contact"]:
+        return "no_contact"
+    ratio = ind["whirl_speed_ratio"]
+    if (ratio is not None and abs(ratio) >= WHIRL_RATIO_MIN
+            and abs(ind["whirl_revolutions"]) >= WHIRL_REVOLUTIONS_MIN
+            and ind["contact_fraction"] >= WHIRL_CONTACT_FRACTION_MIN):
+        return "forward_whirl" if ratio > 0 else "backward_whirl"
+    if ind["contact_fraction"] >= ROLLING_CONTACT_FRACTION_MIN:
+        return "rolling"
+    return "bouncing"
+
+
+def classify(result) -> Classification:
+    """Regime of each TDB over the last half of the run: one of :data:`LABELS` per TDB.
+
+    A TDB is ``"no_contact"`` if it never had contact in the run; a forward/backward whirl (sign
+    of the ratio) if ``|whirl_speed_ratio| >= WHIRL_RATIO_MIN``, the orbit angle turns at least
+    ``WHIRL_REVOLUTIONS_MIN`` times and the contact fraction is ``>= WHIRL_CONTACT_FRACTION_MIN``;
+    ``"rolling"`` if the contact fraction is ``>= ROLLING_CONTACT_FRACTION_MIN``; else
+    ``"bouncing"``. Indicators: :func:`whirl_indicators`.
+
+    Parameters
+    ----------
+    result : DropResult
+
+    Returns
+    -------
+    Classification
+
+    Examples
+    --------
+    A journal resting at the bottom of the race, and one that never reaches it:
+
+    >>> t = np.linspace(0.0, 0.1, 1001)
+    >>> rest = np.column_stack([np.zeros(t.size), np.full(t.size, -1e-4)])
+    >>> force = np.column_stack([np.full(t.size, 150.0), np.zeros(t.size)])
+    >>> c = classify(synthetic_result(t, rest, force, 1885.0))
+    >>> c.label, c.whirl_speed_ratio, c.contact_fraction
+    (('rolling', 'no_contact'), (0.0, 0.0), (1.0, 0.0))
+    """
+    ind = [whirl_indicators(result, b) for b in range(2)]
+    return Classification(
+        label=tuple(_label(i) for i in ind),
+        whirl_speed_ratio=tuple(i["whirl_speed_ratio"] for i in ind),
+        whirl_speed_rad_s=tuple(i["whirl_speed_rad_s"] for i in ind),
+        whirl_revolutions=tuple(i["whirl_revolutions"] for i in ind),
+        contact_fraction=tuple(i["contact_fraction"] for i in ind),
+        mean_orbit_radius_m=tuple(i["mean_orbit_radius_m"] for i in ind),
+        window_start_s=float(np.asarray(result.t)[_window(np.asarray(result.t))][0]),
+    )
+
+
+def impact_peak(result, window_s: float = IMPACT_WINDOW_S) -> np.ndarray:
+    """Peak contact force per TDB over ``[t[0], window_s]``, refined between steps [N].
+
+    The one definition of "impact peak" (``DropResult.impact_peaks`` calls it).
+
+    Parameters
+    ----------
+    result : DropResult
+    window_s : float
+        End of the impact window [s], > 0; default ``IMPACT_WINDOW_S``.
+
+    Returns
+    -------
+    ndarray, shape (2,)
+        Per-TDB peak force [N] (0 where the TDB had no contact in the window).
+
+    Examples
+    --------
+    A 1 kN half-sine impact sampled every 0.5 ms over its 2.7 ms (the samples miss the top by
+    1.5 %, the refined peak by 0.1 %), and a 2 kN one after the window:
+
+    >>> t = np.linspace(0.0, 0.1, 201)
+    >>> f = np.where(t <= 2.7e-3, 1e3 * np.sin(np.pi * t / 2.7e-3), 0.0)
+    >>> f = np.where((t > 0.06) & (t < 0.07), 2e3, f)
+    >>> r = synthetic_result(t, np.zeros((t.size, 2)), f, 1885.0)
+    >>> f[t <= 0.05].max().round(1), impact_peak(r).round(1)
+    (np.float64(984.8), array([998.9, 998.9]))
+    """
+    _check_result(result)
+    window_s = _check_positive("window_s", window_s)
+    t = np.asarray(result.t, dtype=float)
+    sel = t <= window_s
+    force = np.asarray(result.contact_force_N, dtype=float)
+    return np.array([refined_peak(t[sel], force[sel, b])[1] for b in range(2)])
+
+
+def contact_events(result, b: int) -> tuple:
+    """The contact events of TDB ``b``: contiguous runs of samples with contact force > 0.
+
+    Parameters
+    ----------
+    result : DropResult
+    b : int
+        TDB index, 0 (TDB1) or 1 (TDB2).
+
+    Returns
+    -------
+    tuple of ContactEvent
+        In time order; empty if the TDB never had contact.
+
+    Examples
+    --------
+    >>> t = np.arange(11) * 1e-3
+    >>> f = np.array([0, 5, 9, 5, 0, 0, 3, 0, 0, 0, 2.0])
+    >>> ev = contact_events(synthetic_result(t, np.zeros((11, 2)), f, 0.0), 0)
+    >>> [(e.start_s, e.end_s, e.peak_N) for e in ev]
+    [(0.001, 0.004, 9.0), (0.006, 0.007, 3.0), (0.01, 0.01, 2.0)]
+    """
+    n = _check_result(result)
+    b = _check_tdb(b)
+    t = np.asarray(result.t, dtype=float)
+    force = np.asarray(result.contact_force_N, dtype=float)[:, b]
+    edges = np.diff(np.concatenate(([0], (force > 0).astype(np.int8), [0])))
+    events = []
+    for i0, i1 in zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)):
+        # i0 first sample in contact, i1 first one out (n if the run ends in contact); the zero
+        # samples either side bracket the peak for the parabola
+        lo, hi = max(i0 - 1, 0), min(i1 + 1, n)
+        t_peak, peak = refined_peak(t[lo:hi], force[lo:hi])
+        events.append(ContactEvent(start_s=float(t[i0]), end_s=float(t[min(i1, n - 1)]),
+                                   peak_N=peak, peak_time_s=t_peak))
+    return tuple(events)
+
+
+def first_impact(result) -> tuple:
+    """The first contact event of each TDB, or None where a TDB never had contact.
+
+    Its ``start_s`` is the time of first contact, ``peak_N`` / ``peak_time_s`` the first impact's
+    peak force and time, ``duration_s`` how long the journal stayed on the race.
+
+    Parameters
+    ----------
+    result : DropResult
+
+    Returns
+    -------
+    tuple of (ContactEvent or None), length 2
+
+    Examples
+    --------
+    >>> t = np.arange(8) * 1e-3
+    >>> f = np.column_stack([[0, 0, 4, 8, 4, 0, 9, 0.0], np.zeros(8)])
+    >>> first, never = first_impact(synthetic_result(t, np.zeros((8, 2)), f, 0.0))
+    >>> first.start_s, first.peak_N, round(first.duration_s, 6), never
+    (0.002, 8.0, 0.003, None)
+    """
+    return tuple(next(iter(contact_events(result, b)), None) for b in range(2))
+
+
+def rolling_time(result, slip_tol_m_s: float | None = None) -> tuple:
+    """Per TDB, the first time after which ``|slip_velocity_m_s|`` stays below a tolerance.
+
+    Parameters
+    ----------
+    result : DropResult
+    slip_tol_m_s : float, optional
+        Slip-speed tolerance [m/s], > 0. Default: the case's friction stick band
+        ``result.meta["case"]["slip_velocity_reg_m_s"]`` (below it the friction law treats the
+        race as rolling with the shaft), else ``ROLLING_SLIP_TOL_M_S``.
+
+    Returns
+    -------
+    tuple of (float or None), length 2
+        The sample time from which the slip stays below the tolerance to the end of the run
+        [s]; None if it is above it at the last sample (never rolls).
+
+    Examples
+    --------
+    A slip speed decaying as 30 exp(-t / 20 ms) m/s falls below 0.03 m/s at 20 ms x ln(1000):
+
+    >>> t = np.linspace(0.0, 0.3, 30001)
+    >>> slip = np.column_stack([30 * np.exp(-t / 0.02), np.full(t.size, 5.0)])
+    >>> r = synthetic_result(t, np.zeros((t.size, 2)), 0.0, 0.0, slip_velocity_m_s=slip)
+    >>> roll, never = rolling_time(r, slip_tol_m_s=0.03)
+    >>> round(roll, 4), round(0.02 * math.log(1000), 4), never
+    (0.1382, 0.1382, None)
+    """
+    _check_result(result)
+    if slip_tol_m_s is None:
+        slip_tol_m_s = (getattr(result, "meta", None) or {}).get("case", {}).get(
+            "slip_velocity_reg_m_s") or ROLLING_SLIP_TOL_M_S
+    tol = _check_positive("slip_tol_m_s", slip_tol_m_s)
+    t = np.asarray(result.t, dtype=float)
+    slip = np.abs(np.asarray(result.slip_velocity_m_s, dtype=float))
+    out = []
+    for b in range(2):
+        above = np.flatnonzero(slip[:, b] >= tol)
+        if above.size == 0:
+            out.append(float(t[0]))
+        elif above[-1] == t.size - 1:
+            out.append(None)
+        else:
+            out.append(float(t[above[-1] + 1]))
+    return tuple(out)
+
+
+def speed_loss(result) -> SpeedLoss:
+    """Rotor spin-speed loss from the first to the last sample.
+
+    Parameters
+    ----------
+    result : DropResult
+
+    Returns
+    -------
+    SpeedLoss
+        ``loss_rad_s`` = initial - final spin speed [rad/s]; ``fraction`` of the initial speed
+        (None if the rotor starts at rest).
+
+    Examples
+    --------
+    >>> t = np.linspace(0.0, 1.0, 11)
+    >>> speed_loss(synthetic_result(t, np.zeros((11, 2)), 0.0, 1885.0 - 94.25 * t))
+    SpeedLoss(loss_rad_s=94.25, fraction=0.05)
+    """
+    _check_result(result)
+    w = np.asarray(result.rotor_speed_rad_s, dtype=float)
+    loss = float(w[0] - w[-1])
+    return SpeedLoss(loss_rad_s=loss, fraction=loss / float(w[0]) if w[0] != 0.0 else None)
+
+
+def summary_row(result) -> dict:
+    """A flat dict of JSON-able scalars (float, str, None) for one drop in a sweep table.
+
+    Keys per TDB (``TDB1``, ``TDB2``): ``first_contact_{tag}_s``, ``first_impact_peak_{tag}_N``,
+    ``first_impact_time_{tag}_s``, ``first_impact_duration_{tag}_s``, ``impact_peak_{tag}_N``
+    (over ``IMPACT_WINDOW_S``), ``run_max_Fc_{tag}_N`` (over the whole run), ``label_{tag}``,
+    ``whirl_speed_ratio_{tag}``, ``whirl_revolutions_{tag}``, ``contact_fraction_{tag}``,
+    ``mean_orbit_radius_{tag}_m``, ``rolling_time_{tag}_s``; and ``t_end_s``,
+    ``speed_loss_rad_s``, ``speed_loss_fraction``, ``stopped`` (None or the reason the drop
+    ended early). None stands for "never" / "not defined".
+
+    Examples
+    --------
+    >>> import json
+    >>> t = np.linspace(0.0, 0.1, 1001)
+    >>> rest = np.column_stack([np.zeros(t.size), np.full(t.size, -1e-4)])
+    >>> row = summary_row(synthetic_result(t, rest, 150.0, 1885.0))
+    >>> row["label_TDB1"], row["run_max_Fc_TDB2_N"], row["stopped"], len(json.dumps(row)) > 0
+    ('rolling', 150.0, None, True)
+    """
+    n = _check_result(result)
+    t = np.asarray(result.t, dtype=float)
+    force = np.asarray(result.contact_force_N, dtype=float)
+    first = first_impact(result)
+    window_peaks = impact_peak(result)
+    cls = classify(result)
+    rolls = rolling_time(result)
+    loss = speed_loss(result)
+    row = {}
+    for b in range(2):
+        tag = f"TDB{b + 1}"
+        ev = first[b]
+        row[f"first_contact_{tag}_s"] = ev.start_s if ev else None
+        row[f"first_impact_peak_{tag}_N"] = ev.peak_N if ev else None
+        row[f"first_impact_time_{tag}_s"] = ev.peak_time_s if ev else None
+        row[f"first_impact_duration_{tag}_s"] = ev.duration_s if ev else None
+        row[f"impact_peak_{tag}_N"] = float(window_peaks[b])
+        row[f"run_max_Fc_{tag}_N"] = refined_peak(t, force[:, b])[1]
+        row[f"label_{tag}"] = cls.label[b]
+        row[f"whirl_speed_ratio_{tag}"] = cls.whirl_speed_ratio[b]
+        row[f"whirl_revolutions_{tag}"] = cls.whirl_revolutions[b]
+        row[f"contact_fraction_{tag}"] = cls.contact_fraction[b]
+        row[f"mean_orbit_radius_{tag}_m"] = cls.mean_orbit_radius_m[b]
+        row[f"rolling_time_{tag}_s"] = rolls[b]
+    stopped = getattr(result, "stopped", None)
+    row.update(t_end_s=float(t[n - 1]), speed_loss_rad_s=loss.loss_rad_s,
+               speed_loss_fraction=loss.fraction, stopped=None if stopped is None else str(stopped))
+    return row
+
+
+def synthetic_result(t, orbit_m, contact_force_N, rotor_speed_rad_s, **fields) -> DropResult:
+    """A ``DropResult`` built from a prescribed orbit, for doctests, tests and teaching.
+
+    Parameters
+    ----------
+    t : array_like, shape (n,)
+        Sample times [s], strictly increasing (need not be equally spaced).
+    orbit_m : array_like, shape (n, 2) or (n, 2, 2)
+        Shaft centre relative to the outer race [m]: x/y for both TDBs, or per TDB.
+    contact_force_N : float or array_like, shape (n,) or (n, 2)
+        Normal contact force [N], the same at both TDBs unless given per TDB.
+    rotor_speed_rad_s : float or array_like, shape (n,)
+        Spin speed [rad/s].
+    **fields
+        Any other ``DropResult`` field (e.g. ``slip_velocity_m_s`` (n, 2), ``outer_race_m``
+        (n, 2, 2)); ``displacement_m`` is then ``orbit_m + outer_race_m``. Fields not given are
+        zero-filled; ``meta`` is empty.
+
+    Returns
+    -------
+    DropResult
+
+    Examples
+    --------
+    >>> r = synthetic_result(np.linspace(0, 1, 5), np.zeros((5, 2)), 10.0, 100.0)
+    >>> r.displacement_m.shape, r.contact_force_N[0].tolist(), r.slip_velocity_m_s.max()
+    ((5, 2, 2), [10.0, 10.0], np.float64(0.0))
+    """
+    t = np.asarray(t, dtype=float)
+    if t.ndim != 1 or t.size < 2:
+        raise ValueError(f"t has shape {t.shape}; expected (n,) with n >= 2")
+    n = t.size
+    orbit = np.asarray(orbit_m, dtype=float)
+    if orbit.shape == (n, 2):
+        orbit = np.repeat(orbit[:, None, :], 2, axis=1)
+    if orbit.shape != (n, 2, 2):
+        raise ValueError(f"orbit_m has shape {orbit.shape}; expected ({n}, 2) or ({n}, 2, 2)")
+    force = np.asarray(contact_force_N, dtype=float)
+    force = np.broadcast_to(force[:, None] if force.ndim == 1 else force, (n, 2)).copy()
+    zeros = {"t": t, "contact_force_N": force,
+             "rotor_speed_rad_s": np.broadcast_to(np.asarray(rotor_speed_rad_s, dtype=float), (n,)).copy()}
+    for name, shape in (("friction_force_N", (n, 2)), ("slip_velocity_m_s", (n, 2)),
+                        ("max_ball_load_N", (n, 2)), ("race_speed_rad_s", (n, 2)),
+                        ("outer_race_m", (n, 2, 2)), ("race_offset_m", (n, 2, 2)),
+                        ("axial_displacement_m", (n,)), ("axial_force_N", (n,)), ("thrust_N", (n,))):
+        value = np.asarray(fields.pop(name, 0.0), dtype=float)
+        zeros[name] = np.broadcast_to(value, shape).copy()
+    unknown = set(fields) - {"energy", "stats", "meta"}
+    if unknown:
+        raise ValueError(f"unknown DropResult fields {sorted(unknown)}")
+    return DropResult(displacement_m=orbit + zeros["outer_race_m"], **zeros, **fields)
