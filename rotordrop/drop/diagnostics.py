@@ -41,9 +41,10 @@ __all__ = ["LABELS", "WHIRL_RATIO_MIN", "WHIRL_REVOLUTIONS_MIN", "WHIRL_CONTACT_
 LABELS = ("no_contact", "bouncing", "rolling", "forward_whirl", "backward_whirl")
 
 #: |whirl speed / spin speed| from which a sustained orbit counts as whirl. Dry-friction backward
-#: whirl runs at about -0.4 x spin (issue table) and synchronous forward whirl at +1; the
-#: reference drop's journals rock at the bottom of the race and drift by a fraction of a turn
-#: per second, |ratio| ~ 1e-4. 0.05 sits an order of magnitude from both.
+#: whirl runs at about -0.4 x spin (free race, mu_k 0.3-0.5, issue 9) and synchronous forward
+#: whirl at +1; the reference drop's journals bounce and rock at the bottom of the race, drifting
+#: by a fraction of a turn: |ratio| = 1.5e-3 / 3.7e-4 (TDB1 / TDB2) over 0.15-0.3 s of a 0.3 s
+#: drop. 0.05 sits an order of magnitude from both.
 WHIRL_RATIO_MIN = 0.05
 
 #: net turns of the orbit angle over the window a whirl must make: a whirl goes all the way round
