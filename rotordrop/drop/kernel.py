@@ -48,6 +48,9 @@ ball_set_force_stiffness = _jit(bearing.ball_set_force_stiffness)
 axial_contact_force = _jit(thrust.axial_contact_force)
 
 NEWTON_MAX_ITER = 60
+# first attempt with the friction law in the Jacobian: it converges in 2-5 iterations or cycles on
+# the kink of mu(v); past this many the bracketed-mu fallback is cheaper than more Newton steps
+NEWTON_LAW_MAX_ITER = 12
 # Newton stops once its step is below this: the error left is ~ step^2 / (2 penetration), under
 # 1e-12 of the force even at a 10 nm penetration, far below the integrator's tolerance
 NEWTON_STEP_TOL_M = 1e-11
@@ -113,7 +116,7 @@ def contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, mu_fixed):
 contact_state = _jit(contact_state)
 
 
-def newton_offset(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, mu_fixed):
+def newton_offset(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, mu_fixed, max_iter):
     """Newton's method on ``F_contact(u - d) + F_balls(d) = 0`` from ``d = (dx, dy)``.
 
     A backtracking line search on the residual (with a radial clearance only a few balls carry a
@@ -123,7 +126,7 @@ def newton_offset(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, mu_fixed):
     """
     gap = P[P_RI] - P[P_RS]
     st = contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, mu_fixed)
-    for it in range(NEWTON_MAX_ITER):
+    for it in range(max_iter):
         rx, ry = st[0], st[1]
         j11, j12, j21, j22 = st[9] + st[13], st[10] + st[14], st[11] + st[14], st[12] + st[15]
         det = j11 * j22 - j12 * j21
@@ -151,7 +154,7 @@ def newton_offset(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, mu_fixed):
         dx += sx
         dy += sy
         st = trial
-    return dx, dy, -NEWTON_MAX_ITER
+    return dx, dy, -max_iter
 
 
 newton_offset = _jit(newton_offset)
@@ -184,7 +187,7 @@ def race_equilibrium(ux, uy, vx, vy, w_s, w_i, cage, P, d0x, d0y):
     cx, cy = ux - dx, uy - dy
     if math.sqrt(cx * cx + cy * cy) <= gap:
         dx, dy = 0.0, 0.0
-    ex, ey, its = newton_offset(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, math.nan)
+    ex, ey, its = newton_offset(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, math.nan, NEWTON_LAW_MAX_ITER)
     if its > 0:
         st = contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, ex, ey, math.nan)
         return ex, ey, st[2], st[3], st[4], st[5], st[6], st[7], st[8], its
@@ -195,7 +198,7 @@ def race_equilibrium(ux, uy, vx, vy, w_s, w_i, cage, P, d0x, d0y):
     h_lo = h_hi = 0.0
     for end in range(2):
         m = lo if end == 0 else hi
-        ex, ey, k = newton_offset(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, m)
+        ex, ey, k = newton_offset(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, m, NEWTON_MAX_ITER)
         total += abs(k)
         if k < 0:
             return ex, ey, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -total
@@ -212,7 +215,7 @@ def race_equilibrium(ux, uy, vx, vy, w_s, w_i, cage, P, d0x, d0y):
             m = 0.5 * (lo + hi)
         else:
             m = hi - h_hi * (hi - lo) / (h_hi - h_lo)
-        ex, ey, k = newton_offset(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, m)
+        ex, ey, k = newton_offset(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, m, NEWTON_MAX_ITER)
         total += abs(k)
         if k < 0:
             return ex, ey, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -total
