@@ -179,13 +179,49 @@ class DropCase:
 
 
 _CASE_FIELDS = {f.name for f in dataclasses.fields(DropCase)} - {"machine"}
+#: derived machine fields a case file may set directly
+_OVERRIDABLE = {"bearing": {"inner_race_inertia_kg_m2"}}
+_SUPPORT_KEYS = {"kind", "ring", "thickness_m", "stiffness_N_m", "damping_ratio", "moving_mass_kg", "source"}
+
+
+def _case_supports(tables) -> tuple:
+    """``(supports, rings)``: the bundled ones plus the case file's ``[supports.NAME]`` tables."""
+    from ..params import SupportConfig, load_supports, load_tolerance_rings
+    supports, rings = load_supports(), load_tolerance_rings()
+    if not isinstance(tables, dict):
+        raise ValueError("supports must be a table of [supports.NAME] tables")
+    for name, t in tables.items():
+        if not isinstance(t, dict):
+            raise ValueError(f"[supports.{name}] must be a table")
+        check_keys(f"[supports.{name}]", t, _SUPPORT_KEYS, required=("kind",))
+        t = {"source": f"case file: support {name}", **t}
+        thickness = t.pop("thickness_m", None)
+        if thickness is not None:
+            ring = t.get("ring")
+            if ring not in rings:
+                raise ValueError(f"[supports.{name}].ring = {ring!r} is not one of {sorted(rings)} "
+                                 "(thickness_m makes a variant of a Table 5 design)")
+            rings[f"{name}_ring"] = dataclasses.replace(rings[ring], design=f"{name}_ring",
+                                                        thickness_m=check_real(f"[supports.{name}]", "thickness_m",
+                                                                               thickness, 0.0, 0.05, lo_open=True,
+                                                                               hint="is it in mm?"))
+            t["ring"] = f"{name}_ring"
+        try:
+            supports[name] = SupportConfig(name=name, **t)
+        except TypeError as exc:
+            raise ValueError(f"[supports.{name}]: {exc}") from None
+    return supports, rings
 
 
 def load_case(path, **overrides) -> DropCase:
     """Read a case TOML: a ``[case]`` table of DropCase fields and machine sections to override.
 
     Machine sections (``[bearing]``, ``[contact]``, ...) override the bundled machine field by
-    field; every key must exist in the bundled machine and is validated like ``data/``.
+    field; every key must exist in the bundled machine and is validated like ``data/``, except the
+    derived ``[bearing] inner_race_inertia_kg_m2`` (give it to seize the race: 1.0 kg m^2).
+    ``[supports.NAME]`` tables add support configurations in the format of ``data/supports.toml``;
+    one with ``ring`` and ``thickness_m`` is that Table 5 design at another thickness (Ks by
+    Eq. 21), stored as ring ``NAME_ring`` like ``rotordrop.sweep.with_support`` does.
     """
     path = Path(path)
     raw = _read_toml(path)
@@ -193,18 +229,19 @@ def load_case(path, **overrides) -> DropCase:
     try:
         case_fields = dict(raw.pop("case", {}))
         check_keys("[case]", case_fields, _CASE_FIELDS, required=())
+        supports, rings = _case_supports(raw.pop("supports", {}))
         merged = base                            # a fresh parse: edit it in place
         for sec, table in raw.items():
             check_keys("case file", {sec}, set(base), required=())
             if not isinstance(table, dict):
                 raise ValueError(f"[{sec}] must be a table")
-            check_keys(f"[{sec}]", table, set(base[sec]) - {"source"}, required=())
+            check_keys(f"[{sec}]", table, set(base[sec]) - {"source"} | _OVERRIDABLE.get(sec, set()), required=())
             for key, value in table.items():
                 merged[sec][key] = value
                 merged[sec].setdefault("source", {})[key] = f"case file {path.name}"
     except ValueError as exc:
         raise ValueError(f"{path}: {exc}") from None
-    machine = machine_from_dict(merged, str(path))
+    machine = machine_from_dict(merged, str(path), supports=supports, rings=rings)
     case_fields.update(overrides)
     try:
         return DropCase(machine=machine, **case_fields)
