@@ -112,9 +112,23 @@ def _sweep(args):
     return 1 if rep.failed else 0
 
 
+def _app_args(p):
+    p.add_argument("--port", type=int, default=8866, help="port to listen on (default 8866)")
+    p.add_argument("--ip", default="127.0.0.1", help="interface to listen on (default: loopback only)")
+    p.add_argument("--browser", action="store_true", help="open a browser on the page")
+
+
+def _app(args):
+    from .explorer.serve import serve
+    from .validation import check_int
+    check_int("app", "port", args.port, 1, 65535)
+    return serve(args.port, args.ip, args.browser, workdir=ROOT / "build" / "app")
+
+
 COMMANDS = {"reproduce": (_reproduce_args, _reproduce), "drop": (_drop_args, _drop),
-            "bench": (_bench_args, _bench), "sweep": (_sweep_args, _sweep)}
+            "bench": (_bench_args, _bench), "sweep": (_sweep_args, _sweep), "app": (_app_args, _app)}
 HELP = {"reproduce": "regenerate every figure and the paper-versus-ours table",
         "drop": "simulate one drop, save the result and its figures, print the peaks",
         "bench": "measure the drop engine's speed on the reference case",
+        "app": "serve the drop explorer as a web app (Voila) on 127.0.0.1",
         "sweep": "run a grid of drops locally or on a dask cluster; resumable, one result file per case"}

@@ -23,6 +23,9 @@ from .settings import (PRESETS, RING_SLIDERS, SLIDERS, SUPPORTS, TOGGLES, case_f
 __all__ = ["Explorer", "run", "NO_PRESET"]
 
 NO_PRESET = "(choose a preset)"
+#: resolution of the figure on screen (PNG)
+DPI = 90
+_FORMATS = {"speed_rpm": ".0f", "drop_phase_deg": ".0f", "air_gap_um": ".0f"}
 _COLOURS = {"error": "#c00000", "warn": "#b35900", "info": "#333333"}
 
 
@@ -69,11 +72,11 @@ class Explorer:
         self._pool = None
         self._hold = False
         v0 = {**default_values(self.machine), **(values or {})}
-        wide = {"style": {"description_width": "130px"}, "layout": w.Layout(width="400px")}
+        wide = {"style": {"description_width": "150px"}, "layout": w.Layout(width="420px")}
         c = {}
         for name, (label, lo, hi, step, unit) in SLIDERS.items():
             c[name] = w.FloatSlider(value=v0[name], min=lo, max=hi, step=step, description=f"{label} [{unit}]",
-                                    continuous_update=False, readout_format=".3g", **wide)
+                                    continuous_update=False, readout_format=_FORMATS.get(name, ".3g"), **wide)
         c["support"] = w.Dropdown(options=SUPPORTS, value=v0["support"], description="support", **wide)
         for name, label in TOGGLES.items():
             c[name] = w.Checkbox(value=v0[name], description=label, indent=False)
@@ -87,7 +90,7 @@ class Explorer:
         self.progress = w.IntProgress(value=0, min=0, max=band_size, description="band", layout=w.Layout(display="none"))
         self.message, self.status = w.HTML(), w.HTML()
         self.numbers_html, self.band_html, self.compare_html, self.export_html = w.HTML(), w.HTML(), w.HTML(), w.HTML()
-        self.out = w.Output()
+        self.image = w.Image(format="png", layout=w.Layout(width="1100px"))
         self.case = self.result = self.numbers = self.partial = self.pinned = None
         self.band = []
         for ctl in c.values():
@@ -102,7 +105,7 @@ class Explorer:
                        *[c[k] for k in TOGGLES], w.HBox([self.time_on]), self.time_ms])
         right = w.VBox([self.message, self.numbers_html, w.HBox(list(self.buttons.values())), self.progress,
                         self.band_html, self.compare_html, self.export_html, self.status])
-        self.widget = w.VBox([w.HBox([left, right]), self.out])
+        self.widget = w.VBox([w.HBox([left, right]), self.image])
         self.update()
 
     # -- state ---------------------------------------------------------------------------------
@@ -207,7 +210,7 @@ class Explorer:
         return self._pool
 
     def _clear(self):
-        self.out.clear_output()
+        self.image.value = b""
         self.figure = None
         self.result = self.numbers = None
         self.band, self.band_html.value, self.numbers_html.value = [], "", ""
@@ -257,7 +260,8 @@ class Explorer:
                                                   ("", "pinned", "current", "difference")))
 
     def _draw(self, case=None, result=None, failed=None):
-        from IPython.display import display
+        import io
+
         from matplotlib.figure import Figure
         case, result = case or self.case, result or self.result
         t_s = self.time_ms.value / 1e3 if self.time_on.value and not failed else None
@@ -265,6 +269,6 @@ class Explorer:
                               pinned=None if self.pinned is None else self.pinned["result"], band=self.band,
                               t_s=t_s, failed=failed)
         self.figure = fig
-        with self.out:
-            self.out.clear_output(wait=True)
-            display(fig)
+        png = io.BytesIO()
+        fig.savefig(png, format="png", dpi=DPI)
+        self.image.value = png.getvalue()
