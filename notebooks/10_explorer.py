@@ -9,65 +9,164 @@
 # %% [markdown]
 # # 10 · Explorer: rerun the drop yourself
 #
-# The sliders below set the inputs the study varies one at a time — running speed, friction, the
-# outer-race support (a tolerance ring of any thickness, $K_s$ by Eq. 21, and any damping ratio, $C_s$ by
-# Eq. 22), the air gap, the unbalance and the duration — and rerun the drop of Eq. 1 when a slider is
-# released (`continuous_update=False`). The default is the paper's drop without support, cut to 0.2 s
-# so that an update takes about a second; the first impacts, where the converged peak forces are
-# (notebooks 06 and 07), happen in the first 50 ms.
+# The explorer puts the inputs the study varies one at a time on controls — running speed, friction,
+# the outer-race support (none, the paper's Design_1–5, $C_{s1}$, $C_{s2}$, or a custom tolerance ring of any
+# thickness, $K_s$ by Eq. 21 and $C_s$ by Eq. 22), the air gap, the unbalance and its phase at the instant
+# of the failure, the duration, a seized inner race, and the model switches the paper did without
+# (gyroscopics, rotor damping, flexible modes) — and reruns the drop of Eq. 1 when a control is
+# released. Drops are cached by content, so a setting you return to is shown at once.
 #
-# Everything here is `rotordrop.widgets`: `case_from_values` builds the `DropCase` (a custom ring is
-# added to a copy of the machine with `rotordrop.sweep.with_support`; the static friction keeps the
-# machine's ratio $\mu_s/\mu_d$), `explorer_figure` draws orbit, contact force and speeds, and drops are
-# cached by content so a setting you return to is shown at once.
+# **What it shows, and how far to trust it.** The number to quote is the **first-impact peak** per
+# touchdown bearing (TDB): notebook 06 shows it converges in tolerance and mode count. The maximum
+# over the whole run is shown too, labelled as what it is: after ~40 ms the bouncing is chaotic
+# (two runs of any tolerance part), so that maximum moves with the drop phase. The *phase band*
+# button reruns the drop at 4–8 unbalance phases over a turn (in parallel where cores allow) and shows
+# the spread instead of one chaotic trace. Beside them: the regime of each TDB over the last half of
+# the run and its whirl-speed ratio (`rotordrop.drop.classify`; +1 = synchronous forward whirl,
+# negative = backward), when the races start rolling with the shaft, the rotor's speed loss, and the
+# Palmgren–Miner damage of the drop (notebook 08). A drop that reaches a physical limit — the shaft
+# at the magnetic bearings' 0.2 mm air gap — ends there and says so in red; a drop the integrator
+# cannot finish clears the figure and shows why.
 #
-# In a static view (or when the book is executed headlessly) the sliders do nothing; the figure just
-# below is the default state, saved as `figures/fig10_explorer_default.png`.
+# Everything here is `rotordrop.explorer`: `settings` (controls → `DropCase`, presets, case-file
+# export), `readout` (the numbers, from `rotordrop.drop.diagnostics` and `rotordrop.life`), `figure`
+# (plotting only) and `app` (the widgets). In a static view the controls do nothing; the cells below
+# drive them from code and show what the screen shows.
 
 # %%
-import time
+import math
+import tempfile
 from pathlib import Path
 
 import matplotlib.pyplot as plt
-from IPython.display import display
+from IPython.display import HTML, Image, display
 
+from rotordrop.drop import load_case
+from rotordrop.explorer import Explorer, case_from_values, default_values, explorer_figure, numbers, run
 from rotordrop.params import load_machine
-from rotordrop.widgets import Explorer, case_from_values, default_values, explorer_figure, run
 
 ROOT = Path.cwd().parent
 FIG = ROOT / "figures"
 FIG.mkdir(exist_ok=True)
 m = load_machine()
 
+# %% [markdown]
+# ## The default state: the paper's drop, 0.2 s
+#
+# 18 000 rpm, no support, 0.1 mm air gap; cut to 0.2 s so that an update takes well under a second
+# (the first impacts, where the converged peak forces are, happen in the first 10 ms).
+
 # %%
-values = default_values(m)
-t0 = time.perf_counter()
-case, result, wall = run(values, m)
-fig = explorer_figure(case, result)
+case, result, wall = run(default_values(m), m)
+n = numbers(case, result)
+fig = explorer_figure(case, result, numbers=n)
 fig.savefig(FIG / "fig10_explorer_default.png", dpi=110)
-print(f"default drop: {case.t_end_s} s simulated, {result.stats['steps']} steps, {wall:.2f} s wall "
-      f"({time.perf_counter() - t0:.2f} s with the figure)")
-p = result.peaks()
-# the default state is the paper's drop: 18000 rpm, no support, 0.1 mm gap, and it lands on the races
+print(f"first-impact peak {n['first_impact_N'][0]:.0f} / {n['first_impact_N'][1]:.0f} N (converged); "
+      f"run maximum {n['run_max_N'][0]:.0f} / {n['run_max_N'][1]:.0f} N over {case.t_end_s} s (not converged); "
+      f"regime {n['regime']}; {wall:.2f} s wall")
 assert case.speed_rpm == 18000.0 and case.support == "rigid" and case.air_gap_m == 1e-4
-assert min(p["max_r_TDB1_m"], p["max_r_TDB2_m"]) > case.air_gap_m
+assert all(x is not None for x in n["first_impact_N"])          # it lands on both races
+assert all(a <= b * (1 + 1e-9) for a, b in zip(n["first_impact_N"], n["run_max_N"]))
 plt.show()
 
 # %% [markdown]
 # ## The live explorer
 #
-# Tick *tolerance-ring support* to put both outer races on a ring; its stiffness and damping are shown
-# beside the sliders. Try a thin ring (0.37 mm is Table 5's Design_1), then raise $\zeta$ from Table 5's
-# 0.002 to 0.2 and watch the rebounds; or lower the speed and see the unbalance whirl fade.
+# Pick a *preset* to set every control at once: the paper's cases (no support, Design_1–5, $C_{s1}$,
+# $C_{s2}$), the whirl cases (a free race or a seized one with $\mu_d$ = 0.3, 1 s) and the paper-like
+# model (no gyroscopics, no damping, optionally a rigid rotor). *Pin this run* keeps the current drop
+# and overlays it (grey, dashed) on the next, with a table of the differences. *Show the instant* and
+# the time slider mark where the shaft centre, the contact point (a star, with its force) and a mark
+# on the inner race are at that moment, so you can see the race spin up and whether the shaft rolls,
+# bounces or whirls. *Export* writes the case file, the figure and the result.
+#
+# Things to try: choose *paper: Design_1* (the thinnest ring) and compare it with *paper: no support*;
+# set *support* to *custom* with a 0.30 mm ring and watch the drop end at the magnetic bearings; choose
+# a whirl preset and read the regime. In notebook 06 the paper's drop shows **no whirl** — bouncing,
+# then rolling at the bottom of the race — and the regime row says the same here.
 
 # %%
-ex = Explorer(m)
+ex = Explorer(m, out_dir=Path(tempfile.mkdtemp()) / "explorer_export")
 display(ex.widget)
 
+# %% [markdown]
+# ## The same, driven from code
+#
+# A preset, pinned, against another: Design_1's soft ring (Table 5's thinnest, $K_s$ = 2.95e6 N/m)
+# against no support. The ring softens the first impact to about a quarter, but it lets the whole
+# shaft sink so far that it reaches the magnetic bearings' air gap within 7 ms: the drop ends there,
+# and the explorer says so in red. (The paper's Table 6 reports 0.11-0.12 mm at the TDBs for this
+# ring; notebook 07 compares the travel of every ring with it.)
+
 # %%
-# what a slider move does, done in code: Table 5's 0.76 mm ring (Design_4) at zeta = 0.002, then at zeta = 0.2
-for z in (0.002, 0.2):
-    ex.controls["ring_support"].value = True
-    ex.controls["damping_ratio"].value = z
-    print(f"zeta = {z}: {ex.status.value.split('<br>')[0]}; peak Fc TDB1 {ex.result.peaks()['peak_Fc_TDB1_N']:.0f} N")
-assert ex.case.support == "explorer" and case_from_values(ex.values, m).support == "explorer"
+ex.preset.value = "paper: no support"
+ex.buttons["pin"].click()
+ex.preset.value = "paper: Design_1"
+display(HTML(ex.message.value + ex.compare_html.value))
+pinned, now = ex.pinned["numbers"], ex.numbers
+assert ex.case.support == "design1" and ex.pinned["case"].support == "rigid"
+assert now["first_impact_N"][0] < pinned["first_impact_N"][0]
+assert ex.result.stopped and "#c00000" in ex.message.value
+ex.buttons["unpin"].click()
+
+# %% [markdown]
+# The phase band: the paper's drop at six unbalance phases. The first-impact peaks stay within a few
+# per cent of each other; the run maxima scatter widely: the reason to quote the first.
+
+# %%
+ex.preset.value = "paper: no support"
+ex.workers = 1                       # here: one drop after the other (the app uses a worker pool)
+ex.buttons["band"].click()
+display(HTML(ex.band_html.value))
+fi = [numbers(ex.case, r)["first_impact_N"][0] for r in ex.band]
+rm = [numbers(ex.case, r)["run_max_N"][0] for r in ex.band]
+spread = lambda v: (max(v) - min(v)) / min(v)                        # noqa: E731
+print(f"TDB1 spread over the band: first impact {100 * spread(fi):.1f} %, run maximum {100 * spread(rm):.1f} %")
+assert len(ex.band) == 6 and spread(fi) < spread(rm)
+
+# %% [markdown]
+# A physical limit: a 0.30 mm custom ring is so soft (Eq. 21: $K_s \propto t^3$) that the shaft reaches
+# the magnetic bearings' air gap within a few milliseconds; the drop ends there and the explorer says
+# so in red.
+
+# %%
+ex.set_values({"support": "custom", "ring_thickness_mm": 0.30, "damping_ratio": 0.002})
+display(HTML(ex.message.value))
+assert ex.result.stopped and "air gap" in ex.result.stopped and "#c00000" in ex.message.value
+
+# %% [markdown]
+# The instant: 6 ms into the paper's drop, during the first impact at both bearings.
+
+# %%
+ex.preset.value = "paper: no support"
+ex.time_on.value = True
+ex.time_ms.value = 6.0
+display(Image(ex.image.value, width=900))
+ex.time_on.value = False
+
+# %% [markdown]
+# Export, and back: the case file the explorer writes is one that `python -m rotordrop drop --case`
+# reads, and it describes the same drop (a custom ring goes in as a `[supports.explorer]` table, a
+# seized race as `[bearing] inner_race_inertia_kg_m2`).
+
+# %%
+ex.set_values({"support": "custom", "ring_thickness_mm": 0.5, "damping_ratio": 0.01, "seized_race": True})
+ex.buttons["export"].click()
+print((ex.exported / "case.toml").read_text())
+back = load_case(ex.exported / "case.toml")
+same = {k: v for k, v in back.as_dict().items() if k != "machine_path"} == \
+    {k: v for k, v in ex.case.as_dict().items() if k != "machine_path"}
+assert same and back.machine.bearing.inner_race_inertia_kg_m2 == 1.0
+assert sorted(p.name for p in ex.exported.iterdir()) == ["case.toml", "figure.png", "result.npz"]
+
+# %% [markdown]
+# ## The explorer as an app
+#
+# `python -m rotordrop app` serves the explorer alone (no code, no notebook around it) with Voila
+# on http://127.0.0.1:8866/; `--port` picks another port. This is what it looks like in a browser
+# (headless Chromium):
+#
+# ![the explorer app](../figures/fig10_explorer_app.png)
+
+# %%
+ex.close()

@@ -103,6 +103,9 @@ def test_choosing_a_preset_sets_every_control(ex):
     assert ex.case.n_modes == 2 and ex.case.speed_rpm == 18000.0
     ex.controls["t_end_s"].value = SHORT                            # a hand-made change leaves the preset
     assert ex.preset.value.startswith("(")
+    ex.set_values({"support": "Cs1"})                               # so does a change from code
+    ex.preset.value = "paper: no support"
+    assert ex.case.support == "rigid" and ex.values["t_end_s"] == preset_values("paper: no support")["t_end_s"]
 
 
 def test_failed_drop_clears_the_figure_and_shows_the_partial_history(ex, monkeypatch):
@@ -156,8 +159,9 @@ def test_phase_band_shows_the_spread(ex):
     assert len(ex.band) == 4
     phases = sorted(r.meta["case"]["drop_phase_rad"] for r in ex.band)
     assert phases == pytest.approx([0, math.pi / 2, math.pi, 1.5 * math.pi])
-    peaks = [r.contact_force_N[:, 0].max() for r in ex.band]
-    assert "4 of 4 ran" in ex.band_html.value and f"{min(peaks):.0f}" in ex.band_html.value.replace(" - ", " ")
+    from rotordrop.explorer import numbers
+    fi = [numbers(ex.case, r)["first_impact_N"][0] for r in ex.band]
+    assert "4 of 4 ran" in ex.band_html.value and f"{min(fi):.0f} - {max(fi):.0f} N" in ex.band_html.value
 
 
 def test_time_slider_marks_the_instant(ex):
@@ -200,3 +204,15 @@ def test_export_round_trips_through_drop_case(ex, tmp_path):
 def test_case_toml_of_a_bundled_support_is_plain():
     text = case_toml({"support": "design2"})
     assert 'support = "design2"' in text and "[supports." not in text and "[bearing]" not in text
+
+
+def test_band_runs_through_an_executor():
+    from concurrent.futures import ThreadPoolExecutor
+
+    from rotordrop.explorer.readout import band_cases, run_band
+    cases = band_cases(case_from_values({"t_end_s": SHORT}), 4)
+    done = []
+    with ThreadPoolExecutor(2) as pool:
+        members = run_band(cases, pool, on_done=done.append)
+    assert done == [0, 1, 2, 3] and all(err is None for _, err in members)
+    assert [r.meta["case"]["drop_phase_rad"] for r, _ in members] == [c.drop_phase_rad for c in cases]

@@ -113,10 +113,11 @@ class Explorer:
     def values(self) -> dict:
         return {k: ctl.value for k, ctl in self.controls.items()}
 
-    def set_values(self, values: dict):
-        """Set several controls at once and run one drop."""
+    def set_values(self, values: dict, preset: str = NO_PRESET):
+        """Set several controls at once (and the preset shown) and run one drop."""
         self._hold = True
         try:
+            self.preset.value = preset
             for k, v in values.items():
                 self.controls[k].value = v
         finally:
@@ -140,7 +141,7 @@ class Explorer:
 
     def _preset_chosen(self, change):
         if not self._hold and change["new"] != NO_PRESET:
-            self.set_values(preset_values(change["new"], self.machine))
+            self.set_values(preset_values(change["new"], self.machine), preset=change["new"])
 
     def _time_changed(self, _change):
         self.time_ms.disabled = not self.time_on.value

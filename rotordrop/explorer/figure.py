@@ -45,7 +45,7 @@ def _cursor(fig_axes, result, t_s):
         ax.plot([cx + 0.8 * r * np.cos(a), cx + 1.15 * r * np.cos(a)],
                 [cy + 0.8 * r * np.sin(a), cy + 1.15 * r * np.sin(a)], "-", color="C2", lw=3,
                 label=f"race mark, {s['race_rpm'][b]:.0f} rpm")
-        ax.legend(loc="lower right", fontsize=7)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=7, frameon=False)
     for ax in (axs[1, 0], axs[1, 1]):
         ax.axvline(s["t_s"], color="C3", lw=0.8)
     return s

@@ -22,12 +22,13 @@ _RPM = 60.0 / (2.0 * math.pi)
 def numbers(case, result) -> dict:
     """The scalar results shown on screen, by key (per-TDB ones as 2-tuples; None = never)."""
     from ..drop import classify, first_impact, rolling_time, speed_loss
+    from ..drop.result import refined_peak
     from ..life import drop_damage_from_result
     first = first_impact(result)
     cls = classify(result)
     loss = speed_loss(result)
     dmg = drop_damage_from_result(result, case.machine.bearing, case.machine.life)
-    run_max = [float(np.max(result.contact_force_N[:, b])) for b in range(2)]
+    run_max = [refined_peak(result.t, result.contact_force_N[:, b])[1] for b in range(2)]
     amb = None if result.amb_displacement_m is None else float(np.max(np.hypot(
         result.amb_displacement_m[..., 0], result.amb_displacement_m[..., 1])))
     return {"first_contact_s": tuple(e.start_s if e else None for e in first),
