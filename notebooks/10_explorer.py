@@ -115,7 +115,7 @@ ex.buttons["unpin"].click()
 
 # %%
 ex.preset.value = "paper: no support"
-ex.workers = 1                       # here: one drop after the other (the app uses a worker pool)
+ex.workers = 1                       # one drop after the other (on more than 2 cores the default is a worker pool)
 ex.buttons["band"].click()
 display(HTML(ex.band_html.value))
 fi = [numbers(ex.case, r)["first_impact_N"][0] for r in ex.band]

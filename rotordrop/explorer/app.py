@@ -23,6 +23,8 @@ from .settings import (PRESETS, RING_SLIDERS, SLIDERS, SUPPORTS, TOGGLES, case_f
 __all__ = ["Explorer", "run", "NO_PRESET"]
 
 NO_PRESET = "(choose a preset)"
+#: the phase band starts worker processes by default only on machines with more cores than this
+POOL_MIN_CORES = 2
 #: resolution of the figure on screen (PNG)
 DPI = 90
 _FORMATS = {"speed_rpm": ".0f", "drop_phase_deg": ".0f", "air_gap_um": ".0f"}
@@ -57,8 +59,11 @@ class Explorer:
     values : dict, optional
         Initial control values (see ``settings.default_values``).
     workers : int, optional
-        Processes for the phase band (default: the cores available, at most ``band_size``);
-        1 runs the band here, one drop after the other.
+        Processes for the phase band; 1 runs the band here, one drop after the other. Default:
+        the cores available (at most ``band_size``) on a machine with more than ``POOL_MIN_CORES``
+        cores, else 1: on 2 shared cores a 2-process pool lost to the plain loop (6 x 0.2 s drops:
+        3.8 s with the pool warm, 7.7 s with its start-up, against 0.9-1.5 s in the loop;
+        6 x 1 s: 3.8 s against 2.6 s).
     band_size : int
         Drop phases in the phase band (4-8 recommended).
     out_dir : path-like
@@ -203,7 +208,8 @@ class Explorer:
     # -- work ----------------------------------------------------------------------------------
     def _executor(self, n):
         from ..sweep import default_workers, local_executor
-        workers = min(n, default_workers() if self.workers is None else self.workers)
+        cores = default_workers()
+        workers = min(n, (cores if cores > POOL_MIN_CORES else 1) if self.workers is None else self.workers)
         if workers <= 1:
             return None
         if self._pool is None:

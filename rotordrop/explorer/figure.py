@@ -16,6 +16,30 @@ PINNED_STYLE = {"color": "0.55", "ls": "--", "lw": 0.8}
 _RPM = 60.0 / (2.0 * np.pi)
 
 
+#: most samples drawn per trace: a 1 s drop records ~26k steps, far more than the pixels
+MAX_POINTS = 6000
+
+
+def thinned(result, max_points: int = MAX_POINTS):
+    """A view of ``result`` with at most ~``max_points`` samples for drawing (display only).
+
+    It keeps every k-th sample plus, in each run of k samples, the one with the largest contact
+    force at each TDB, so that every force peak of the trace stays on the plot.
+    """
+    from types import SimpleNamespace
+    n = len(result.t)
+    if n <= max_points:
+        return result
+    k = int(np.ceil(3 * n / max_points))
+    m = n // k * k
+    f = np.asarray(result.contact_force_N)
+    peaks = [np.arange(0, m, k) + np.argmax(f[:m, b].reshape(-1, k), axis=1) for b in range(2)]
+    idx = np.unique(np.concatenate([np.arange(0, n, k), *peaks, [n - 1]]))
+    return SimpleNamespace(t=result.t[idx], displacement_m=result.displacement_m[idx],
+                           contact_force_N=f[idx], rotor_speed_rad_s=result.rotor_speed_rad_s[idx],
+                           race_speed_rad_s=result.race_speed_rad_s[idx], meta=result.meta)
+
+
 def _title(case, n) -> str:
     from ..support import resolve_support
     s = resolve_support(case.machine, case.support)
@@ -63,7 +87,11 @@ def explorer_figure(case, result, fig=None, *, numbers=None, pinned=None, band=N
     fig = fig or plt.figure(figsize=(12, 8))
     fig.clear()
     axs = fig.subplots(2, 2)
-    for r in band or ():
+    full = result
+    result = thinned(result)
+    pinned = None if pinned is None else thinned(pinned)
+    band = [thinned(r) for r in band or ()]
+    for r in band:
         for b in range(2):
             axs[0, b].plot(r.displacement_m[:, b, 0] * 1e3, r.displacement_m[:, b, 1] * 1e3, color="C7", lw=0.3)
             axs[1, 0].plot(r.t, r.contact_force_N[:, b] / 1e3, color="C7", lw=0.3)
@@ -84,10 +112,10 @@ def explorer_figure(case, result, fig=None, *, numbers=None, pinned=None, band=N
         axs[1, 1].legend(loc="best", fontsize=8)
     axs[1, 1].set_title("spin speeds" + (" (dashed: pinned run)" if pinned is not None else ""))
     if t_s is not None:
-        _cursor(axs, result, t_s)
+        _cursor(axs, full, t_s)
     title = _title(case, numbers)
     if failed:
         title = f"PARTIAL HISTORY of a failed drop, to t = {result.t[-1] * 1e3:.2f} ms: {failed}\n{_title(case, None)}"
     fig.suptitle(title, fontsize=10, color="C3" if failed else "k")
-    fig.tight_layout()
+    fig.subplots_adjust(left=0.07, right=0.86, bottom=0.07, top=0.9, wspace=0.25, hspace=0.32)   # fixed: fast
     return fig
