@@ -216,3 +216,16 @@ def test_band_runs_through_an_executor():
         members = run_band(cases, pool, on_done=done.append)
     assert done == [0, 1, 2, 3] and all(err is None for _, err in members)
     assert [r.meta["case"]["drop_phase_rad"] for r, _ in members] == [c.drop_phase_rad for c in cases]
+
+
+@pytest.mark.parametrize("table, word", [
+    ('[supports.x]\nkind = "ring"\nring = "Design_9"\nthickness_m = 5e-4\ndamping_ratio = 0.01\n', "Design_9"),
+    ('[supports.x]\nkind = "ring"\nring = "Design_1"\nthickness_m = 0.5\ndamping_ratio = 0.01\n', "thickness_m"),
+    ('[supports.x]\nkind = "ring"\nglue = 1\n', "glue"),
+])
+def test_case_file_supports_are_checked(tmp_path, table, word):
+    f = tmp_path / "bad.toml"
+    f.write_text('[case]\nsupport = "x"\n' + table)
+    with pytest.raises(ValueError, match=word) as e:
+        load_case(f)
+    assert "bad.toml" in str(e.value)

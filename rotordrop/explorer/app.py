@@ -96,7 +96,7 @@ class Explorer:
         self.message, self.status = w.HTML(), w.HTML()
         self.numbers_html, self.band_html, self.compare_html, self.export_html = w.HTML(), w.HTML(), w.HTML(), w.HTML()
         self.image = w.Image(format="png", layout=w.Layout(width="1100px"))
-        self.case = self.result = self.numbers = self.partial = self.pinned = None
+        self.case = self.result = self.numbers = self.partial = self.pinned = self.exported = self.figure = None
         self.band = []
         for ctl in c.values():
             ctl.observe(self._changed, names="value")
