@@ -1,0 +1,75 @@
+"""The whirl regime (issue: dry-friction backward whirl): the engine runs it to a physical end.
+
+Cases from the issue's table, each an assertion about the physics the run must show.
+"""
+import dataclasses
+
+import numpy as np
+import pytest
+
+from rotordrop.drop import DropCase, classify, simulate
+from rotordrop.params import load_machine
+
+MACHINE = load_machine()
+
+
+def _with_race_inertia(J):
+    return dataclasses.replace(MACHINE, bearing=dataclasses.replace(MACHINE.bearing, inner_race_inertia_kg_m2=J))
+
+
+def _first_crossing(r, force_N):
+    k = np.nonzero(r.contact_force_N.max(axis=1) > force_N)[0]
+    return r.t[k[0]] if k.size else None
+
+
+def test_seized_race_whirls_past_18_kN_and_ends_at_the_amb_gap():
+    r = simulate(DropCase(machine=_with_race_inertia(1.0), mu_kinetic=0.3, t_end_s=0.2))
+    assert 0.026 < _first_crossing(r, 18e3) < 0.032           # the paper's Fig. 12 force level, ~29 ms
+    assert r.stopped is not None and "air gap" in r.stopped and "AMB" in r.stopped
+    amb_r = np.hypot(r.amb_displacement_m[-1, :, 0], r.amb_displacement_m[-1, :, 1])
+    assert amb_r.max() >= r.meta["case"]["amb_air_gap_m"]     # it stopped because the shaft got there
+    assert r.t[-1] < 0.2 and np.all(np.isfinite(r.contact_force_N))
+    # whirl drives the most loaded ball past the ISO 76 static limit first: flagged, not an end
+    assert any(e["kind"] == "static_overload" and e["t_s"] < r.t[-1] for e in r.events)
+
+
+def test_seized_race_with_a_wide_amb_gap_reaches_the_papers_121_kN():
+    r = simulate(DropCase(machine=_with_race_inertia(1.0), mu_kinetic=0.3, t_end_s=0.05, amb_air_gap_m=5e-3))
+    assert 0.032 < _first_crossing(r, 121e3) < 0.040          # the paper's Fig. 10 text value, ~35 ms
+
+
+def test_ten_times_the_race_inertia_runs_through_the_kink_of_the_friction_law():
+    # it used to fail at 32.9 ms with "inner-race equilibrium did not converge"
+    J = 10 * MACHINE.bearing.inner_race_inertia_kg_m2
+    r = simulate(DropCase(machine=_with_race_inertia(J), mu_kinetic=0.3, t_end_s=0.1))
+    assert r.t[-1] == pytest.approx(0.1) or r.stopped is not None
+    assert np.all(np.isfinite(r.contact_force_N)) and r.contact_force_N.max() > 10e3
+    # the slip sat on the kink |v| = v_reg: friction saturated at mu_s there
+    mu = np.abs(r.friction_force_N) / np.maximum(r.contact_force_N, 1e-9)
+    assert mu[r.contact_force_N > 1e3].max() <= 0.3 * 1.5 + 1e-9
+
+
+def test_free_race_at_mu_03_whirls_backward_at_about_04_of_spin_and_the_budget_closes():
+    r = simulate(DropCase(mu_kinetic=0.3, t_end_s=0.3))
+    c = classify(r)
+    assert c.label == ("backward_whirl", "backward_whirl")
+    assert all(-0.5 < w < -0.3 for w in c.whirl_speed_ratio)
+    e = r.energy
+    drift = abs(e["total"][-1] - e["total"][0])
+    assert drift < 0.03 * np.ptp(e["lateral_mechanical"])     # massless race: 1.5 % measured
+
+
+def test_race_with_mass_closes_the_whirl_budget_without_the_translation_correction():
+    r = simulate(DropCase(mu_kinetic=0.3, t_end_s=0.2, race_mass=True))
+    e = r.energy
+    assert np.all(e["friction_on_race_translation"] == 0.0)
+    drift = abs(e["total"][-1] - e["total"][0])
+    assert drift < 2e-3 * np.ptp(e["lateral_mechanical"])
+    assert classify(r).label == ("backward_whirl", "backward_whirl")
+
+
+def test_reference_drop_bounces_then_rolls_without_whirl():
+    r = simulate(DropCase(t_end_s=1.0))
+    c = classify(r)
+    assert set(c.label) <= {"bouncing", "rolling"} and all(abs(w) < 0.05 for w in c.whirl_speed_ratio)
+    assert r.stopped is None and r.events == []
