@@ -73,3 +73,20 @@ def test_reference_drop_bounces_then_rolls_without_whirl():
     c = classify(r)
     assert set(c.label) <= {"bouncing", "rolling"} and all(abs(w) < 0.05 for w in c.whirl_speed_ratio)
     assert r.stopped is None and r.events == []
+
+
+def test_lagged_fixed_step_contact_converges_to_the_adaptive_first_impact():
+    from rotordrop.drop.diagnostics import first_impact
+    from rotordrop.drop.lagged import simulate_lagged
+    case = DropCase(t_end_s=0.008)
+    adaptive = [e.peak_N for e in first_impact(simulate(case))]
+    lagged = simulate_lagged(case, dt_s=1e-6)
+    assert lagged.stopped is None
+    assert lagged.stats["peak_contact_force_N"] == pytest.approx(adaptive, rel=0.02)
+
+
+def test_lagged_scheme_beyond_its_stability_limit_is_reported_not_hidden():
+    from rotordrop.drop.lagged import simulate_lagged
+    # 5 kHz modes: symplectic Euler needs omega dt < 2, i.e. dt < 64 us; at 100 us the flexible rotor runs away
+    r = simulate_lagged(DropCase(t_end_s=0.02), dt_s=1e-4)
+    assert r.stopped is not None and r.t[-1] < 0.02 and np.all(np.isfinite(r.contact_force_N))
