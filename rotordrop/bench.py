@@ -14,7 +14,9 @@ numba compile warm-up. Reported (one JSON object with ``--json``):
   ``scipy.integrate.solve_ivp`` (RK45, same tolerances and the same stability step limit, without
   which RK45 lets the stiffest mode grow unseen) on the first ``baseline_window_s`` of the drop,
   and ``speedup_vs_solve_ivp`` = that per-simulated-second cost divided by the kernel's over the
-  same window (integration only, model assembly excluded on both sides).
+  same window (integration only, model assembly excluded on both sides);
+* ``whirl_real_time_factor``: the same for the whirl case (free race, mu_kinetic 0.3, drop phase
+  0, ``t_end_s``): dry-friction backward whirl, with ``whirl_steps`` and ``whirl_label``.
 """
 from __future__ import annotations
 
@@ -113,6 +115,7 @@ def run_bench(t_end_s=1.0, repeats=3, baseline_window_s=0.012, machine=None) -> 
     kwall, _ = _kernel_window(window, repeats)
     bwall, bsteps = baseline_solve_ivp(window)
     cost = where_the_time_goes(case, repeats)
+    whirl = whirl_speed(case, repeats)
     return {
         "simulated_s": t_end_s,
         "wall_s": wall,
@@ -132,5 +135,15 @@ def run_bench(t_end_s=1.0, repeats=3, baseline_window_s=0.012, machine=None) -> 
         "baseline_wall_per_simulated_s": bwall / baseline_window_s,
         "speedup_vs_solve_ivp": (bwall / baseline_window_s) / (kwall / baseline_window_s),
         "repeats": repeats,
+        **whirl,
         **cost,
     }
+
+
+def whirl_speed(case, repeats) -> dict:
+    """Real-time factor of the bench's whirl case: ``case`` with a free race at mu_kinetic 0.3."""
+    from .drop import classify
+    whirl = case.replace(mu_kinetic=0.3, drop_phase_rad=0.0)
+    wall, res = _kernel_window(whirl, repeats)
+    return {"whirl_real_time_factor": whirl.t_end_s / wall, "whirl_wall_s": wall,
+            "whirl_steps": res.stats["steps"], "whirl_label": list(classify(res).label)}
