@@ -21,6 +21,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..params import DATA_DIR, Machine, _read_toml, load_machine, machine_from_dict
+from ..support import check_static_sag
 from ..validation import check_choice, check_int, check_keys, check_real
 
 __all__ = ["DropCase", "load_case", "DEFAULT_MODES_PER_PLANE"]
@@ -106,6 +107,14 @@ class DropCase:
         if not isinstance(self.machine, Machine):
             raise ValueError(f"{o}.machine = {type(self.machine).__name__} must be a rotordrop.params.Machine")
         m = self.machine
+        # types before any arithmetic on them: a string or a list gets the usual one-line error
+        for f in dataclasses.fields(self):
+            v = getattr(self, f.name)
+            if f.name in _NUMBERS and v is not None:
+                check_real(o, f.name, v)
+        if not isinstance(self.support, str):
+            raise ValueError(f"{o}.support = {self.support!r} must be the name of a support configuration, "
+                             f"one of {sorted(set(m.supports) | {'rigid'})}")
         # the fields given (not filled from the machine), so that ``replace`` can re-derive the rest
         object.__setattr__(self, "_given", frozenset(
             f.name for f in dataclasses.fields(self) if f.name != "machine" and getattr(self, f.name) is not None))
@@ -144,6 +153,7 @@ class DropCase:
         for name in ("gyroscopic", "axial", "residual_flexibility"):
             if not isinstance(getattr(self, name), bool):
                 raise ValueError(f"{o}.{name} = {getattr(self, name)!r} must be true or false")
+        check_static_sag(m, self.support, self.air_gap_m)
 
     def replace(self, **changes) -> "DropCase":
         """A copy with ``changes``, re-deriving every field that was filled from the machine.
@@ -168,6 +178,9 @@ class DropCase:
         return d
 
 
+_NUMBERS = {"speed_rpm", "t_end_s", "eccentricity_m", "air_gap_m", "mu_kinetic", "mu_static",
+            "slip_velocity_reg_m_s", "modal_damping_ratio", "radial_clearance_m", "drop_phase_rad", "rtol",
+            "atol_m", "max_penetration_m"}
 _CASE_FIELDS = {f.name for f in dataclasses.fields(DropCase)} - {"machine"}
 
 
