@@ -45,6 +45,45 @@ def _nonneg(owner, name, value, hi, hint=""):
     return check_real(owner, name, value, 0.0, hi, hint=hint)
 
 
+def _check_sequence(owner, name, value, form="a list"):
+    if isinstance(value, (str, bytes, dict)) or not isinstance(value, (list, tuple)):
+        raise ValueError(f"{owner}.{name} = {value!r} must be {form}")
+
+
+#: declared rotor mass and transverse inertia must match the geometry within these (notebook 01)
+MASS_TOLERANCE = 0.005
+INERTIA_TOLERANCE = 0.01
+
+
+def rigid_body_properties(rotor, rho_kg_m3, with_center=False) -> tuple:
+    """``(mass_kg, transverse_inertia_kg_m2)`` of the stepped rotor and its disks, about the centre of mass.
+
+    Each element is a hollow cylinder of density ``rho_kg_m3``: m = rho pi (do^2 - di^2) L / 4,
+    Id = m ((ro^2 + ri^2) / 4 + L^2 / 12) about its own centre, moved to the centre of mass by
+    m d^2 (parallel axes). The same sums as ``fe.Rotor``; used to cross-check the declared values.
+    ``with_center=True`` appends the centre of mass [m from node 0].
+
+    >>> m, i = rigid_body_properties(load_machine().rotor, 7850.0)
+    >>> round(m, 1), round(i, 3)
+    (32.0, 0.797)
+    """
+    le = rotor.length_m / rotor.n_elements
+    masses, zs, own = [], [], []
+    for k, (_, do, di) in enumerate(rotor.elements):
+        m = rho_kg_m3 * math.pi * (do**2 - di**2) / 4.0 * le
+        masses.append(m)
+        zs.append((k + 0.5) * le)
+        own.append(m * ((do**2 + di**2) / 16.0 + le**2 / 12.0))
+    for d in rotor.disks:
+        masses.append(d.mass_kg)
+        zs.append(d.node * le)
+        own.append(d.Id_kg_m2)
+    total = sum(masses)
+    zc = sum(m * z for m, z in zip(masses, zs)) / total
+    inertia = sum(own) + sum(m * (z - zc) ** 2 for m, z in zip(masses, zs))
+    return (total, inertia, zc) if with_center else (total, inertia)
+
+
 @dataclass(frozen=True)
 class Material:
     """Isotropic elastic material: Young's modulus E [Pa], Poisson ratio nu [-], density rho [kg/m^3].
@@ -109,6 +148,10 @@ class RotorParams:
         o = "RotorParams"
         _pos(o, "length_m", self.length_m, 20.0)
         check_int(o, "n_elements", self.n_elements, 1, 2000)
+        for name in ("sections_m", "tdb_nodes", "amb_nodes", "disks"):
+            _check_sequence(o, name, getattr(self, name))
+        for i, sec in enumerate(self.sections_m):
+            _check_sequence(o, f"sections_m[{i}]", sec, "[count, outer_diameter_m, inner_diameter_m]")
         object.__setattr__(self, "sections_m", tuple(tuple(s) for s in self.sections_m))
         object.__setattr__(self, "tdb_nodes", tuple(self.tdb_nodes))
         object.__setattr__(self, "amb_nodes", tuple(self.amb_nodes))
@@ -128,8 +171,12 @@ class RotorParams:
         if len(self.tdb_nodes) != 2:
             raise ValueError(f"{o}.tdb_nodes = {self.tdb_nodes!r} must list exactly 2 nodes")
         for name in ("tdb_nodes", "amb_nodes"):
-            for k, node in enumerate(getattr(self, name)):
+            nodes = getattr(self, name)
+            for k, node in enumerate(nodes):
                 check_int(o, f"{name}[{k}]", node, 0, n_nodes - 1)
+            if any(a >= b for a, b in zip(nodes, nodes[1:])):
+                raise ValueError(f"{o}.{name} = {list(nodes)} must be distinct nodes in increasing order "
+                                 f"(front to rear, 0-based, in [0, {n_nodes - 1}])")
         for k, d in enumerate(self.disks):
             if not isinstance(d, DiskParams):
                 raise ValueError(f"{o}.disks[{k}] = {d!r} must be a DiskParams")
@@ -365,6 +412,18 @@ class SupportConfig:
     def __post_init__(self):
         o = f"SupportConfig[{self.name}]"
         check_choice(o, "kind", self.kind, {"rigid", "ring"})
+        if not isinstance(self.source, str):
+            raise ValueError(f"{o}.source = {self.source!r} must be a string")
+        if self.ring is not None and not isinstance(self.ring, str):
+            raise ValueError(f"{o}.ring = {self.ring!r} must be the name of a Table 5 design (a string)")
+        if self.kind == "rigid":
+            # a rigid outer race has no ring: a stiffness or damping given here would be ignored
+            given = [k for k in ("ring", "stiffness_N_m", "moving_mass_kg") if getattr(self, k) is not None]
+            if self.damping_ratio != 0.0:
+                given.append("damping_ratio")
+            if given:
+                raise ValueError(f"{o}: kind = 'rigid' takes no {', '.join(given)} "
+                                 f"(use kind = 'ring' for a tolerance ring)")
         if self.kind == "ring":
             if (self.ring is None) == (self.stiffness_N_m is None):
                 raise ValueError(f"{o}: give exactly one of ring or stiffness_N_m")
@@ -403,6 +462,26 @@ class Machine:
         for cfg in self.supports.values():
             if cfg.ring is not None and cfg.ring not in self.rings:
                 raise ValueError(f"SupportConfig[{cfg.name}].ring = {cfg.ring!r} is not one of {sorted(self.rings)}")
+        self._check_rigid_body()
+
+    def _check_rigid_body(self):
+        """The declared mass and transverse inertia must be what the geometry and density give."""
+        mass, inertia = rigid_body_properties(self.rotor, self.material.rho)
+        for name, declared, derived, tol, unit in (
+                ("mass_kg", self.rotor.mass_kg, mass, MASS_TOLERANCE, "kg"),
+                ("transverse_inertia_kg_m2", self.rotor.transverse_inertia_kg_m2, inertia, INERTIA_TOLERANCE,
+                 "kg m^2")):
+            if abs(declared / derived - 1.0) > tol:
+                ratio = declared / derived
+                hint = ""
+                for factor, what in ((1e3, "grams typed as kg?"), (1e-3, "kg typed as grams?"),
+                                     (1e6, "g mm^2 or mm^2 typed as m^2?")):
+                    if abs(ratio / factor - 1.0) < 0.05:
+                        hint = f" ({what})"
+                raise ValueError(
+                    f"RotorParams.{name} = {declared:g} disagrees with {derived:.4g} {unit} from the geometry "
+                    f"(sections_m, length_m, disks) and material rho_kg_m3 = {self.material.rho:g}: accepted "
+                    f"within {tol:.1%}, i.e. [{derived * (1 - tol):.4g}, {derived * (1 + tol):.4g}]{hint}")
 
     def assumptions(self) -> list:
         """``(section, key, reason)`` for every value marked as an assumption."""
@@ -411,11 +490,16 @@ class Machine:
 
 
 def _build(cls, table: dict, where: str, extra_ok=()):
+    if not isinstance(table, dict):
+        raise ValueError(f"{where} = {table!r} must be a table of keys")
     names = [f.name for f in fields(cls)]
     required = [f.name for f in fields(cls)
                 if f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING]
     check_keys(where, set(table) - set(extra_ok), names, required)
-    return cls(**{k: v for k, v in table.items() if k in names})
+    try:
+        return cls(**{k: v for k, v in table.items() if k in names})
+    except (ValueError, TypeError) as exc:       # name the table as well as the field
+        raise ValueError(f"{where}: {exc}") from None
 
 
 def _read_toml(path: Path) -> dict:
@@ -426,6 +510,8 @@ def _read_toml(path: Path) -> dict:
         raise ValueError(f"{path}: file not found") from None
     except tomllib.TOMLDecodeError as exc:
         raise ValueError(f"{path}: not valid TOML: {exc}") from None
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"{path}: not UTF-8 text (byte {exc.start}: {exc.reason}); save it as UTF-8") from None
 
 
 def _in_file(path, fn):
@@ -448,7 +534,12 @@ def load_tolerance_rings(path=None) -> dict:
         for i, row in enumerate(rows):
             where = f"row {i + 2}"
             check_keys(where, row, [f.name for f in fields(ToleranceRing)])
-            vals = {k: (v if k in ("design", "material") else float(v)) for k, v in row.items()}
+            vals = {}
+            for k, v in row.items():
+                try:
+                    vals[k] = v if k in ("design", "material") else float(v)
+                except (TypeError, ValueError):
+                    raise ValueError(f"{where}: ToleranceRing.{k} = {v!r} must be a real number") from None
             out[row["design"]] = _in_file(where, lambda: ToleranceRing(**vals))
         return out
     return _in_file(path, parse)
@@ -460,7 +551,12 @@ def load_supports(path=None) -> dict:
     raw = _read_toml(path)
 
     def parse():
-        return {name: _build(SupportConfig, {**t, "name": name}, f"[{name}]") for name, t in raw.items()}
+        out = {}
+        for name, t in raw.items():
+            if not isinstance(t, dict):
+                raise ValueError(f"[{name}]: {name} = {t!r} must be a table [{name}] with kind and source")
+            out[name] = _build(SupportConfig, {**t, "name": name}, f"[{name}]")
+        return out
     return _in_file(path, parse)
 
 
@@ -471,32 +567,45 @@ _SECTIONS = {"material": None, "rotor": RotorParams, "operation": OperationParam
 
 def machine_from_dict(raw: dict, where: str = "machine", supports=None, rings=None) -> Machine:
     """Build a ``Machine`` from a parsed TOML dict (used by ``load_machine`` and case files)."""
+    # the support and ring files name themselves in their errors: load them outside this file's prefix
+    supports = supports if supports is not None else load_supports()
+    rings = rings if rings is not None else load_tolerance_rings()
+
     def parse():
+        if not isinstance(raw, dict):
+            raise ValueError(f"{raw!r} must be a TOML document of tables")
         check_keys(where, raw, _SECTIONS)
         built, sources = {}, {}
         for sec in _SECTIONS:
+            if not isinstance(raw[sec], dict):
+                raise ValueError(f"[{sec}]: {sec} = {raw[sec]!r} must be a table [{sec}]")
             table = dict(raw[sec])
             src = table.pop("source", None)
-            if not isinstance(src, dict):
-                raise ValueError(f"[{sec}]: missing [{sec}.source] table")
             disks = table.pop("disks", []) if sec == "rotor" else []
-            value_keys = set(table)
-            check_keys(f"[{sec}.source]", src, value_keys)
-            sources[sec] = dict(src)
+            # the values first, so that a typo is reported against [sec], not its source table
             if sec == "material":
                 check_keys("[material]", table, {"name", "E_Pa", "nu", "rho_kg_m3"})
-                built[sec] = Material(E=table["E_Pa"], nu=table["nu"], rho=table["rho_kg_m3"], name=table["name"])
-                continue
-            if sec == "rotor":
-                ds = []
-                for k, d in enumerate(disks):
-                    ds.append(_build(DiskParams, d, f"[[rotor.disks]] #{k}"))
-                    sources[f"disk:{d.get('name', k)}"] = {"disk": d.get("source", "")}
-                table["disks"] = tuple(ds)
-            built[sec] = _build(_SECTIONS[sec], table, f"[{sec}]")
-        return Machine(**built, supports=supports if supports is not None else load_supports(),
-                       rings=rings if rings is not None else load_tolerance_rings(),
-                       sources=sources, path=str(where))
+                if not isinstance(table["name"], str):
+                    raise ValueError(f"[material]: name = {table['name']!r} must be a string")
+                built[sec] = _in_file("[material]", lambda: Material(
+                    E=table["E_Pa"], nu=table["nu"], rho=table["rho_kg_m3"], name=table["name"]))
+            else:
+                if sec == "rotor":
+                    if not isinstance(disks, list) or not all(isinstance(d, dict) for d in disks):
+                        raise ValueError(f"[rotor]: disks = {disks!r} must be an array of tables, "
+                                         "each written [[rotor.disks]] (double brackets)")
+                    ds = []
+                    for k, d in enumerate(disks):
+                        ds.append(_build(DiskParams, d, f"[[rotor.disks]] #{k}"))
+                        sources[f"disk:{d.get('name', k)}"] = {"disk": d.get("source", "")}
+                    table["disks"] = tuple(ds)
+                built[sec] = _build(_SECTIONS[sec], table, f"[{sec}]")
+                table.pop("disks", None)
+            if not isinstance(src, dict):
+                raise ValueError(f"[{sec}]: missing [{sec}.source] table (a source for every key)")
+            check_keys(f"[{sec}.source]", src, set(table))
+            sources[sec] = dict(src)
+        return Machine(**built, supports=supports, rings=rings, sources=sources, path=str(where))
     return _in_file(where, parse)
 
 

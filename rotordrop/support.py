@@ -21,7 +21,7 @@ from dataclasses import dataclass
 from .validation import check_real
 
 __all__ = ["tolerance_ring_stiffness", "tolerance_ring_stiffness_eq42", "support_damping",
-           "ring_stiffness", "Support", "resolve_support"]
+           "ring_stiffness", "Support", "resolve_support", "static_sag_m", "check_static_sag"]
 
 
 def _ring_inputs(E_spring, width, thickness, pitch):
@@ -127,3 +127,48 @@ def resolve_support(machine, name) -> Support:
     ks = cfg.stiffness_N_m if cfg.stiffness_N_m is not None else ring_stiffness(ring)
     mass = cfg.moving_mass_kg if cfg.moving_mass_kg is not None else ring.mass_kg
     return Support(name, False, float(ks), support_damping(cfg.damping_ratio, ks, mass), float(mass))
+
+
+def static_sag_m(machine, name) -> tuple:
+    """Static sag [m] of each TDB's outer race on support ``name`` under the resting rotor.
+
+    Each support carries its share of the rotor weight by the lever rule between the two TDB
+    nodes (the centre of mass from ``params.rigid_body_properties``) plus its own moving mass:
+    sag = (m_share + m_moving) g / Ks. A rigid support does not sag.
+
+    >>> from rotordrop.params import load_machine
+    >>> [round(s * 1e6, 2) for s in static_sag_m(load_machine(), "Cs2")]
+    [7.12, 6.0]
+    """
+    from .params import GRAVITY_M_S2, rigid_body_properties
+    sup = resolve_support(machine, name)
+    if sup.rigid:
+        return (0.0, 0.0)
+    rotor = machine.rotor
+    mass, _, zc = rigid_body_properties(rotor, machine.material.rho, with_center=True)
+    le = rotor.length_m / rotor.n_elements
+    z1, z2 = (n * le for n in rotor.tdb_nodes)
+    share2 = min(max((zc - z1) / (z2 - z1), 0.0), 1.0)     # lever rule, clipped for an overhung CoM
+    shares = (1.0 - share2, share2)
+    return tuple((sh * mass + sup.moving_mass_kg) * GRAVITY_M_S2 / sup.stiffness_N_m for sh in shares)
+
+
+def check_static_sag(machine, name, air_gap_m) -> None:
+    """``ValueError`` if support ``name`` lets the resting rotor sink by the air gap or more.
+
+    A sag of the whole TDB gap would leave the shaft resting beyond the gap, on the magnetic
+    bearing (whose gap is typically twice the TDB gap): the drop would be meaningless.
+
+    >>> from rotordrop.params import load_machine
+    >>> check_static_sag(load_machine(), "Cs2", 1e-4) is None
+    True
+    """
+    sag = max(static_sag_m(machine, name))
+    if sag >= air_gap_m:
+        cfg = machine.supports[name]
+        sup = resolve_support(machine, name)
+        raise ValueError(
+            f"support = {name!r}: the resting rotor would sag {sag:.3g} m on it, not less than the air gap "
+            f"air_gap_m = {air_gap_m:g} m (Ks = {sup.stiffness_N_m:.4g} N/m, moving mass "
+            f"{sup.moving_mass_kg:g} kg; accepted: (share of rotor weight + moving mass) g / Ks < air_gap_m; "
+            f"is [{cfg.name}] moving_mass_kg in grams or stiffness_N_m in N/mm?)")
