@@ -1,7 +1,7 @@
 """Command line: ``python -m rotordrop reproduce | drop | sweep | bench``.
 
-Bad input (a missing file, a value out of range) exits with status 2 and one line naming the
-field; no traceback.
+Bad input (a missing file, a value out of range) and a failed drop (``SimulationError``, with its
+reason and time) exit with status 2 and one line naming the field; no traceback.
 """
 from __future__ import annotations
 
@@ -18,8 +18,12 @@ def main(argv=None) -> int:
         p = sub.add_parser(name, help=cli.HELP[name])
         add_args(p)
     args = parser.parse_args(argv)
+    from .drop.result import SimulationError
     try:
         return cli.COMMANDS[args.command][1](args) or 0
+    except SimulationError as exc:      # numerical failure: its reason and time, one line
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -99,11 +99,45 @@ def baseline_solve_ivp(case):
     return wall, sol.t.size - 1
 
 
+def sweep_parallel_speedup(n_cases=16, t_end_s=0.05, workers=2) -> dict:
+    """Wall time of ``n_cases`` short drops (distinct drop phases, fresh stores) serial / on
+    ``workers`` local processes, both measured here in one run (the machine's load average
+    before it is reported alongside: on a shared machine other processes take cores too).
+
+    Each leg is ``run_sweep`` end to end: pool start, the drops, moving the results back and
+    writing the store.
+    """
+    import math
+    import os
+    import tempfile
+
+    from .drop import DropCase
+    from .sweep import run_sweep, start_method, warm_up
+    warm_up()
+    cases = [DropCase(t_end_s=t_end_s, drop_phase_rad=2 * math.pi * i / n_cases) for i in range(n_cases)]
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    walls = {}
+    for n in (1, workers):
+        with tempfile.TemporaryDirectory() as store:
+            t0 = time.perf_counter()
+            rep = run_sweep(cases, store, workers=n, progress=False, warm=False)
+            walls[n] = time.perf_counter() - t0
+            if rep.failed or rep.computed != n_cases:
+                raise RuntimeError(f"sweep bench: {rep.failed} of {n_cases} drops failed")
+    return {"sweep_parallel_speedup": walls[1] / walls[workers], "sweep_cases": n_cases,
+            "sweep_case_t_end_s": t_end_s, "sweep_workers": workers, "sweep_serial_wall_s": walls[1],
+            "sweep_parallel_wall_s": walls[workers], "sweep_start_method": start_method(),
+            "sweep_load_average_1min": load}
+
+
 def run_bench(t_end_s=1.0, repeats=3, baseline_window_s=0.012, machine=None) -> dict:
     from .drop import DropCase, simulate
     case = DropCase(machine=machine, t_end_s=t_end_s, support="rigid")
     simulate(dataclasses.replace(case, t_end_s=1e-3))        # compile / load the numba cache
     wall, res = _kernel_window(case, repeats)
+    if not np.any(res.contact_force_N > 0):       # every figure below is about the impact
+        raise ValueError(f"bench.t_end = {t_end_s:g} s ends before the first impact (no contact force in "
+                         f"the run; the shaft falls the air gap in ~4.5 ms): accepted t_end >= 0.01 s")
     tight = simulate(dataclasses.replace(case, rtol=case.rtol / 100, atol_m=case.atol_m / 100))
     pk = res.peaks()
     pt = tight.peaks()
@@ -133,4 +167,5 @@ def run_bench(t_end_s=1.0, repeats=3, baseline_window_s=0.012, machine=None) -> 
         "speedup_vs_solve_ivp": (bwall / baseline_window_s) / (kwall / baseline_window_s),
         "repeats": repeats,
         **cost,
+        **sweep_parallel_speedup(),
     }

@@ -17,9 +17,13 @@ peak force by ~1e-4 relative. Pinned, a case gives the same bits in this process
 pool or on a dask worker (dask's nanny starts workers with one BLAS thread as well).
 
 A store directory holds ``<key>.npz`` (``DropResult.save``) and ``<key>.json`` (a row of case
-fields, peaks and status). Both are written to a temporary name and renamed, so a crash never
-leaves a half-written file under a final name; the JSON row is written last and marks the case
-done. The default store is ``.rotordrop_cache/`` at the repository root (git-ignored), or
+fields, peaks, status and the result file's size and SHA-256). Both are written to a temporary
+name and renamed, so a crash never leaves a half-written file under a final name; the JSON row is
+written last and marks the case done. What the store serves is verified first
+(``verify_result``): the row must be a row of this very key, and the file must have the size and
+checksum the row records and hold finite arrays. A truncated, overwritten, foreign or planted
+entry is recomputed, with a warning that says why, never served. Keys always come from the case,
+never from a row. The default store is ``.rotordrop_cache/`` at the repository root (git-ignored), or
 ``$ROTORDROP_CACHE_DIR``.
 
 >>> from rotordrop.drop import DropCase
@@ -37,13 +41,17 @@ import functools
 import hashlib
 import json
 import os
+import re
 import time
 import uuid
+import warnings
 import zipfile
 from pathlib import Path
 
+import numpy as np
+
 __all__ = ["case_key", "engine_fingerprint", "cache_dir", "cached_simulate", "simulate_pinned",
-           "single_thread_blas", "result_row",
+           "single_thread_blas", "result_row", "verify_result", "load_verified", "StoreError",
            "write_row", "read_row", "write_result", "result_path", "row_path", "load_result", "prune"]
 
 _PKG = Path(__file__).resolve().parent
@@ -134,11 +142,27 @@ def write_result(store, key, result) -> Path:
     return _write_atomic(result_path(store, key), result.save)
 
 
-def result_row(case, key, result=None, error=None, status=None, wall_s=None) -> dict:
-    """The JSON row of one case: key, status, error, case fields, peaks, steps, wall time."""
+class StoreError(ValueError):
+    """A stored entry that fails verification (the message says which file and why)."""
+
+
+STATUSES = ("ok", "failed", "crashed")
+_KEY = re.compile(r"[0-9a-f]{20}")
+
+
+def file_digest(data: bytes) -> dict:
+    """``{"result_bytes", "result_sha256"}`` of a result file's content (recorded in its row)."""
+    return {"result_bytes": len(data), "result_sha256": hashlib.sha256(data).hexdigest()}
+
+
+def result_row(case, key, result=None, error=None, status=None, wall_s=None, digest=None) -> dict:
+    """The JSON row of one case: key, status, error, case fields, peaks, steps, wall time and the
+    result file's ``digest`` (``file_digest``; required for a row of status ``ok``)."""
     if status is None:
         status = "ok" if error is None else "failed"
     row = {"key": key, "status": status, "error": error, "engine": engine_fingerprint()}
+    if digest is not None:
+        row.update(digest)
     row.update(case.as_dict())
     if result is not None:
         row.update(result.peaks())
@@ -152,13 +176,84 @@ def write_row(store, row) -> Path:
     return write_bytes_atomic(row_path(store, row["key"]), (json.dumps(row, indent=1) + "\n").encode())
 
 
-def read_row(store, key):
-    """The stored row of ``key``, or ``None`` if absent or unreadable (then it is recomputed)."""
+def read_row(store, key, why=None):
+    """The stored row of ``key``, or ``None`` if absent, unreadable or not a row of ``key`` (then
+    it is recomputed). ``why``, a list, gets a sentence for a file that is there but unusable."""
     p = row_path(store, key)
     try:
-        return json.loads(p.read_text())
-    except (FileNotFoundError, json.JSONDecodeError):
+        row = json.loads(p.read_text(encoding="utf-8"))
+    except FileNotFoundError:
         return None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        reason = f"not readable JSON ({type(exc).__name__})"
+        row = None
+    else:
+        reason = _row_problem(row, key)
+    if reason is None:
+        return row
+    if why is not None:
+        why.append(f"{p}: {reason}")
+    return None
+
+
+def _row_problem(row, key):
+    if not isinstance(row, dict):
+        return f"holds a {type(row).__name__}, not a row"
+    if row.get("key") != key:
+        return f"is the row of key {row.get('key')!r}, not of {key!r} (foreign or renamed)"
+    if row.get("status") not in STATUSES:
+        return f"status {row.get('status')!r} is not one of {list(STATUSES)}"
+    return None
+
+
+def verify_result(store, key, row, load=False):
+    """Why the stored result of ``key`` must not be served (a sentence), or ``None`` if it is sound.
+
+    Checks the file's size and SHA-256 against ``row``; with ``load=True`` also that it loads and
+    every array is finite. Returns ``(reason, result)`` then, ``result`` the loaded ``DropResult``.
+    """
+    path = result_path(store, key)
+    reason, result = None, None
+    if not (isinstance(row, dict) and isinstance(row.get("result_sha256"), str)):
+        reason = "its row records no checksum"
+    else:
+        try:
+            data = path.read_bytes()
+        except FileNotFoundError:
+            data, reason = None, "the file is missing"
+        if data is not None and len(data) != row.get("result_bytes"):
+            reason = f"size {len(data)} B, its row records {row.get('result_bytes')} B (truncated or overwritten)"
+        elif data is not None and hashlib.sha256(data).hexdigest() != row["result_sha256"]:
+            reason = "its SHA-256 differs from the one in its row (the content was altered)"
+    if reason is None and load:
+        try:
+            result = load_result(store, key)
+        except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile) as exc:
+            reason = f"does not load ({type(exc).__name__})"
+        else:
+            bad = [k for k, v in _arrays(result) if not np.all(np.isfinite(v))]
+            if bad:
+                reason, result = f"non-finite values in {bad}", None
+    reason = None if reason is None else f"{path}: {reason}"
+    return (reason, result) if load else reason
+
+
+def _arrays(result):
+    yield from ((k, getattr(result, k)) for k in result._ARRAYS)
+    yield from ((f"energy.{k}", v) for k, v in result.energy.items())
+
+
+def load_verified(store, key, row=None):
+    """The stored ``DropResult`` of ``key`` after ``verify_result``; ``StoreError`` if it fails."""
+    if row is None:
+        why = []
+        row = read_row(store, key, why)
+        if row is None:
+            raise StoreError(why[0] if why else f"{row_path(store, key)}: no row")
+    reason, result = verify_result(store, key, row, load=True)
+    if reason is not None:
+        raise StoreError(reason)
+    return result
 
 
 def prune(store=None) -> int:
@@ -224,11 +319,12 @@ def single_thread_blas():
             set_(n)
 
 
-def simulate_pinned(case):
-    """``rotordrop.drop.simulate(case)`` with single-threaded BLAS: the same bits wherever it runs."""
+def simulate_pinned(case, **options):
+    """``rotordrop.drop.simulate(case, **options)`` with single-threaded BLAS: the same bits wherever
+    it runs. The ``drop`` command, ``cached_simulate`` and the sweep workers all come through here."""
     from . import drop
     with single_thread_blas():
-        return drop.simulate(case)
+        return drop.simulate(case, **options)
 
 
 def cached_simulate(case, cache=None):
@@ -247,13 +343,20 @@ def cached_simulate(case, cache=None):
     """
     store = cache_dir(cache)
     key = case_key(case)
-    if result_path(store, key).exists():
+    why = []
+    row = read_row(store, key, why)
+    if row is not None and row["status"] == "ok":
         try:
-            return load_result(store, key)
-        except (OSError, ValueError, KeyError, zipfile.BadZipFile):
-            pass                       # unreadable (e.g. foreign version): recompute and overwrite
+            return load_verified(store, key, row)
+        except StoreError as exc:
+            why.append(str(exc))
+    elif row is None and result_path(store, key).exists():
+        why.append(f"{result_path(store, key)}: no valid row vouches for it")
+    if why:
+        warnings.warn(f"stored result not served, recomputing: {'; '.join(why)}", stacklevel=2)
     t0 = time.perf_counter()
     result = simulate_pinned(case)
-    write_result(store, key, result)
-    write_row(store, result_row(case, key, result, wall_s=time.perf_counter() - t0))
+    path = write_result(store, key, result)
+    write_row(store, result_row(case, key, result, wall_s=time.perf_counter() - t0,
+                                digest=file_digest(path.read_bytes())))
     return result

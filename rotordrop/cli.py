@@ -48,7 +48,8 @@ def _drop(args):
     import matplotlib
     matplotlib.use("Agg")
     from . import plots
-    from .drop import DropCase, load_case, simulate
+    from .cache import simulate_pinned
+    from .drop import DropCase, load_case
     over = {}
     if args.t_end is not None:
         over["t_end_s"] = args.t_end
@@ -57,7 +58,7 @@ def _drop(args):
     case = load_case(args.case, **over) if args.case else DropCase(**over)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)          # before the drop: a bad --out loses nothing
-    res = simulate(case, progress=True)
+    res = simulate_pinned(case, progress=True)       # the sweep's path: the same bits for one case
     path = res.save(out / "drop.npz")
     fig = plots.drop_overview(res)
     fig.savefig(out / "drop_overview.png", dpi=120)
@@ -105,6 +106,8 @@ def _sweep(args):
     print(f"[sweep] {len(cases)} cases{': ' + description if description else ''} -> {out}", flush=True)
     with connect(args.scheduler, args.workers) as executor:
         rep = run_sweep(cases, out, executor=executor, workers=args.workers, retry_failed=args.retry_failed)
+    for reason in rep.discarded:
+        print(f"[sweep] recomputed a stored entry that failed verification: {reason}", flush=True)
     csv_path = rep.write_csv()
     print(format_table(rep.rows))
     print(f"[sweep] {rep.computed} computed, {rep.reused} reused, {rep.failed} failed in {rep.wall_s:.1f} s; "

@@ -11,6 +11,10 @@ so an interrupted sweep resumes by recomputing only the cases without a row. The
 saved result back to the caller, which writes it: a cluster needs no shared file system.
 A case that raises (``SimulationError``, ``ValueError``, ...) is stored with status ``failed`` and
 its error; the others go on. A worker that dies gives status ``crashed``, retried on resume.
+A stored result is reused only after ``cache.verify_result`` (its row is a row of this key, the
+file has the size and SHA-256 the row records); anything else is recomputed and listed in
+``SweepReport.discarded``. Local workers exit by themselves when the sweep's process dies, and the
+pool is torn down on every way out of ``run_sweep``.
 
 Grid files (``python -m rotordrop sweep GRID.toml``)::
 
@@ -44,14 +48,17 @@ import dataclasses
 import itertools
 import json
 import os
+import sys
 import tempfile
+import threading
 import time
+import warnings
 from concurrent.futures import FIRST_COMPLETED, Executor, ProcessPoolExecutor, wait
 from dataclasses import dataclass
 from pathlib import Path
 
-from .cache import (case_key, engine_fingerprint, load_result, read_row, result_path, result_row,
-                    simulate_pinned, write_bytes_atomic, write_row)
+from .cache import (_KEY, StoreError, case_key, engine_fingerprint, file_digest, load_verified, read_row,
+                    result_path, result_row, simulate_pinned, verify_result, write_bytes_atomic, write_row)
 from .drop import DropCase, load_case
 from .params import _read_toml
 from .validation import check_int, check_keys
@@ -186,18 +193,57 @@ def default_workers() -> int:
         return os.cpu_count() or 1
 
 
-def local_executor(workers=None) -> ProcessPoolExecutor:
-    """A ``ProcessPoolExecutor`` of ``workers`` fresh processes (default: the cores available).
+def start_method() -> str:
+    """"fork" where it is safe, else "spawn" (how ``local_executor`` starts its processes).
 
-    The processes are started with "spawn", not "fork": a forked child inherits the parent's
-    threads and sockets, and inside a Jupyter kernel that can lose the kernel's messages (a
-    notebook that never finishes). As with any spawn pool, a script that starts one needs the
-    ``if __name__ == "__main__":`` guard; the children load the compiled kernel from numba's
-    cache (~0.3 s) plus the imports (~1 s), once per process.
+    A forked worker starts in milliseconds with the parent's imports, compiled kernel and model
+    caches; a spawned one re-imports numpy, scipy, numba and the package and loads the kernel
+    from numba's cache (~1.5 s per worker, longer than a short drop: issue 9 measured 2 workers
+    slower than 1). Fork is used only on Linux, from a process with a single thread and outside
+    a Jupyter kernel: a forked child inherits the parent's sockets, and other threads' locks,
+    which in a kernel can lose its messages (a notebook that never finishes).
+    """
+    import multiprocessing
+    if (sys.platform.startswith("linux") and threading.active_count() == 1 and "ipykernel" not in sys.modules
+            and "fork" in multiprocessing.get_all_start_methods()):
+        return "fork"
+    return "spawn"
+
+
+#: seconds between a worker's checks that the process that started it is still alive
+PARENT_POLL_S = 0.5
+
+
+def _watch_parent(parent_pid):
+    """Worker initializer: exit as soon as the sweep's process is gone (e.g. killed by SIGKILL),
+    instead of blocking on its pipes forever."""
+    def watch():
+        while os.getppid() == parent_pid:
+            time.sleep(PARENT_POLL_S)
+        os._exit(1)
+    threading.Thread(target=watch, name="rotordrop-parent-watch", daemon=True).start()
+
+
+def local_executor(workers=None) -> ProcessPoolExecutor:
+    """A ``ProcessPoolExecutor`` of ``workers`` processes (default: the cores available).
+
+    The processes start by ``start_method()``: forked where safe (milliseconds, the parent's
+    compiled kernel included), else spawned; a script that may spawn needs the
+    ``if __name__ == "__main__":`` guard. Each worker exits by itself when this process dies.
     """
     import multiprocessing
     n = check_int("local_executor", "workers", default_workers() if workers is None else workers, 1, 4096)
-    return ProcessPoolExecutor(n, mp_context=multiprocessing.get_context("spawn"))
+    return ProcessPoolExecutor(n, mp_context=multiprocessing.get_context(start_method()),
+                               initializer=_watch_parent, initargs=(os.getpid(),))
+
+
+def _terminate(executor):
+    """Stop a local pool now: kill its workers (a running drop is not waited for), then shut down."""
+    procs = getattr(executor, "_processes", None) or {}
+    for proc in list(procs.values()):      # private, but the only handle on the worker processes
+        if proc.is_alive():
+            proc.terminate()
+    executor.shutdown(wait=True, cancel_futures=True)
 
 
 def warm_up() -> float:
@@ -224,18 +270,25 @@ def _compute(case, key):
     with tempfile.TemporaryDirectory() as tmp:
         p = result.save(Path(tmp) / "r.npz")
         data = p.read_bytes()
-    return result_row(case, key, result, wall_s=wall), data
+    return result_row(case, key, result, wall_s=wall, digest=file_digest(data)), data
 
 
-def _is_done(store, key, retry_failed):
-    row = read_row(store, key)
+def _is_done(store, key, retry_failed, why=None):
+    """The stored row of ``key`` if that case is finished and sound, else ``None`` (run it again);
+    a stored entry that fails verification is explained in ``why``."""
+    row = read_row(store, key, why)
     if row is None:
         return None
-    if row["status"] == "ok" and result_path(store, key).exists():
-        return row
+    if row["status"] == "ok":
+        reason = verify_result(store, key, row)
+        if reason is None:
+            return row
+        if why is not None:
+            why.append(reason)
+        return None
     if row["status"] == "failed" and not retry_failed:
         return row
-    return None                                  # crashed, or a result file gone: run again
+    return None                                  # crashed: run again
 
 
 @dataclass
@@ -243,13 +296,18 @@ class SweepReport:
     """What a sweep did: one row per case (in the order given) and counts.
 
     ``computed`` cases ran now, ``reused`` were found finished in ``out_dir``, ``failed`` rows
-    have a status other than ``ok`` (their ``error`` says why).
+    have a status other than ``ok`` (their ``error`` says why). ``discarded`` lists the stored
+    entries that failed verification and were recomputed (one sentence each); ``keys`` are the
+    cases' keys, computed from the cases (a row's own ``key`` is never used to find a file).
     """
     out_dir: Path
     rows: list
     computed: int
     reused: int
     wall_s: float
+    discarded: list = dataclasses.field(default_factory=list)
+    keys: list | None = None
+    cases: list | None = None
 
     @property
     def failed(self) -> int:
@@ -258,9 +316,27 @@ class SweepReport:
     def result(self, i):
         """The ``DropResult`` of case ``i`` (``ValueError`` if that case failed)."""
         r = self.rows[i]
+        key = self.keys[i] if self.keys is not None else r.get("key")
+        if not isinstance(key, str) or not _KEY.fullmatch(key):
+            raise ValueError(f"sweep case {i}: key {key!r} is not a store key (20 hex digits)")
         if r["status"] != "ok":
-            raise ValueError(f"sweep case {i} ({r['key']}) has status {r['status']}: {r['error']}")
-        return load_result(self.out_dir, r["key"])
+            raise ValueError(f"sweep case {i} ({key}) has status {r['status']}: {r['error']}")
+        try:
+            return load_verified(self.out_dir, key)
+        except StoreError as exc:
+            if self.cases is None:
+                raise
+            reason = str(exc)
+        # altered since the sweep: recompute it (as a rerun of the sweep would), never serve it
+        warnings.warn(f"sweep case {i}: stored result not served, recomputing: {reason}", stacklevel=2)
+        row, data = _compute(self.cases[i], key)
+        if data is None:
+            raise ValueError(f"sweep case {i} ({key}) failed on recompute: {row['error']}")
+        write_bytes_atomic(result_path(self.out_dir, key), data)
+        write_row(self.out_dir, row)
+        self.rows[i] = row
+        self.discarded.append(reason)
+        return load_verified(self.out_dir, key, row)
 
     def write_csv(self, path=None) -> Path:
         return write_csv(self.rows, path or self.out_dir / "summary.csv")
@@ -302,21 +378,27 @@ def run_sweep(cases, out_dir, executor: Executor | None = None, workers: int | N
         if not isinstance(c, DropCase):
             raise ValueError(f"run_sweep: cases[{i}] is a {type(c).__name__}, not a DropCase")
     keys = [case_key(c) for c in cases]
-    done, todo = {}, {}
+    done, todo, discarded = {}, {}, []
     for k, c in zip(keys, cases):
         if k in done or k in todo:
             continue
-        row = _is_done(store, k, retry_failed)
+        row = _is_done(store, k, retry_failed, discarded)
         if row is None:
             todo[k] = c
         else:
             done[k] = row
+    if discarded:
+        warnings.warn(f"{len(discarded)} stored entr{'y' if len(discarded) == 1 else 'ies'} failed verification "
+                      f"and will be recomputed: {'; '.join(discarded)}", stacklevel=2)
     reused = len(done)
     n_workers = default_workers() if workers is None else check_int("run_sweep", "workers", workers, 1, 4096)
     bar = None
-    if progress and todo:
-        from tqdm.auto import tqdm
-        bar = tqdm(total=len(todo), desc="sweep", unit="case")
+
+    def start_bar():                             # after the pool forked: tqdm starts a thread
+        nonlocal bar
+        if progress and todo:
+            from tqdm.auto import tqdm
+            bar = tqdm(total=len(todo), desc="sweep", unit="case")
 
     def finish(row, data):
         if row.get("engine") != engine_fingerprint():
@@ -335,6 +417,7 @@ def run_sweep(cases, out_dir, executor: Executor | None = None, workers: int | N
 
     try:
         if executor is None and (n_workers == 1 or len(todo) <= 1):
+            start_bar()
             for k, c in todo.items():
                 finish(*_compute(c, k))
         elif todo:
@@ -343,8 +426,10 @@ def run_sweep(cases, out_dir, executor: Executor | None = None, workers: int | N
                 warm_up()
             if own:
                 executor = local_executor(min(n_workers, len(todo)))
-            pending = {executor.submit(_compute, c, k): (k, c) for k, c in todo.items()}
+            pending, clean = {}, False
             try:
+                pending = {executor.submit(_compute, c, k): (k, c) for k, c in todo.items()}
+                start_bar()
                 while pending:
                     finished, _ = wait(pending, return_when=FIRST_COMPLETED)
                     for fut in finished:
@@ -355,6 +440,7 @@ def run_sweep(cases, out_dir, executor: Executor | None = None, workers: int | N
                             row, data = result_row(c, k, error=f"{type(exc).__name__}: {exc}",
                                                    status="crashed"), None
                         finish(row, data)
+                clean = True
             finally:
                 # an interrupt keeps what already finished: store every completed case first
                 for fut, (k, c) in list(pending.items()):
@@ -362,14 +448,16 @@ def run_sweep(cases, out_dir, executor: Executor | None = None, workers: int | N
                         finish(*fut.result())
                     else:
                         fut.cancel()
-                if own:
-                    executor.shutdown(wait=False, cancel_futures=True)
+                if own and clean:
+                    executor.shutdown(wait=True)
+                elif own:                        # an interrupt or error: no worker outlives the sweep
+                    _terminate(executor)
     finally:
         if bar is not None:
             bar.close()
     rows = [done[k] for k in keys]
     return SweepReport(store, rows, computed=len(done) - reused, reused=reused,
-                       wall_s=time.perf_counter() - t0)
+                       wall_s=time.perf_counter() - t0, discarded=discarded, keys=keys, cases=cases)
 
 
 def load_summary(out_dir, cases=None) -> list:
@@ -385,10 +473,10 @@ def load_summary(out_dir, cases=None) -> list:
     rows = []
     for p in paths:
         try:
-            row = json.loads(p.read_text())
-        except json.JSONDecodeError:
+            row = json.loads(p.read_text(encoding="utf-8"))
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError):
             continue
-        if isinstance(row, dict) and "key" in row and "status" in row:
+        if isinstance(row, dict) and row.get("key") == p.stem and row.get("status") is not None:
             rows.append(row)
     return rows
 

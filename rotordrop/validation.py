@@ -58,7 +58,7 @@ def check_int(owner: str, field: str, value, lo: int, hi: int) -> int:
 
 def check_choice(owner: str, field: str, value, choices) -> str:
     """Return ``value`` if it is one of ``choices`` or raise ``ValueError`` listing them."""
-    if value not in choices:
+    if not isinstance(value, str) or value not in choices:
         raise ValueError(f"{owner}.{field} = {value!r} is not one of {sorted(choices)}")
     return value
 

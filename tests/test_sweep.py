@@ -68,7 +68,9 @@ def test_dask_cluster_matches_serial(cases, tmp_path):
     assert set(misses.values()) == {0}
     for a, b in zip(serial.rows, par.rows):
         assert a["key"] == b["key"]
-        assert {k: v for k, v in a.items() if k != "wall_s"} == {k: v for k, v in b.items() if k != "wall_s"}
+        # the file records its own wall time, so its size and checksum differ too
+        timing = {"wall_s", "result_bytes", "result_sha256"}
+        assert {k: v for k, v in a.items() if k not in timing} == {k: v for k, v in b.items() if k not in timing}
     for i in range(len(cases)):
         _same_result(serial.result(i), par.result(i))
 
