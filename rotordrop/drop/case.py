@@ -212,4 +212,4 @@ def load_case(path, **overrides) -> DropCase:
     try:
         return DropCase(machine=machine, **case_fields)
     except ValueError as exc:
-        raise ValueError(f"{path}: {exc}") from None
+        raise ValueError(f"{path}: [case]: {exc}") from None
