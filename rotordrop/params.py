@@ -122,6 +122,9 @@ class DiskParams:
     source: str = ""
 
     def __post_init__(self):
+        for name in ("name", "source"):
+            if not isinstance(getattr(self, name), str):
+                raise ValueError(f"DiskParams.{name} = {getattr(self, name)!r} must be a string")
         check_int("DiskParams", "node", self.node, 0, 10_000)
         _pos("DiskParams", "mass_kg", self.mass_kg, 1e4, hint="")
         _nonneg("DiskParams", "Id_kg_m2", self.Id_kg_m2, 1e3)
@@ -479,7 +482,7 @@ class Machine:
                     if abs(ratio / factor - 1.0) < 0.05:
                         hint = f" ({what})"
                 raise ValueError(
-                    f"RotorParams.{name} = {declared:g} disagrees with {derived:.4g} {unit} from the geometry "
+                    f"[rotor]: RotorParams.{name} = {declared:g} disagrees with {derived:.4g} {unit} from the geometry "
                     f"(sections_m, length_m, disks) and material rho_kg_m3 = {self.material.rho:g}: accepted "
                     f"within {tol:.1%}, i.e. [{derived * (1 - tol):.4g}, {derived * (1 + tol):.4g}]{hint}")
 
@@ -587,8 +590,13 @@ def machine_from_dict(raw: dict, where: str = "machine", supports=None, rings=No
                 check_keys("[material]", table, {"name", "E_Pa", "nu", "rho_kg_m3"})
                 if not isinstance(table["name"], str):
                     raise ValueError(f"[material]: name = {table['name']!r} must be a string")
-                built[sec] = _in_file("[material]", lambda: Material(
-                    E=table["E_Pa"], nu=table["nu"], rho=table["rho_kg_m3"], name=table["name"]))
+                try:
+                    built[sec] = Material(E=table["E_Pa"], nu=table["nu"], rho=table["rho_kg_m3"], name=table["name"])
+                except ValueError as exc:        # name the file's key beside the dataclass field
+                    msg = str(exc)
+                    for fld, key in (("E", "E_Pa"), ("nu", "nu"), ("rho", "rho_kg_m3")):
+                        msg = msg.replace(f"Material.{fld} =", f"Material.{fld} ({key}) =")
+                    raise ValueError(f"[material]: {msg}") from None
             else:
                 if sec == "rotor":
                     if not isinstance(disks, list) or not all(isinstance(d, dict) for d in disks):
@@ -604,6 +612,9 @@ def machine_from_dict(raw: dict, where: str = "machine", supports=None, rings=No
             if not isinstance(src, dict):
                 raise ValueError(f"[{sec}]: missing [{sec}.source] table (a source for every key)")
             check_keys(f"[{sec}.source]", src, set(table))
+            for key, text in src.items():
+                if not isinstance(text, str):
+                    raise ValueError(f"[{sec}.source]: {key} = {text!r} must be a string (where the value comes from)")
             sources[sec] = dict(src)
         return Machine(**built, supports=supports, rings=rings, sources=sources, path=str(where))
     return _in_file(where, parse)

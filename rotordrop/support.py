@@ -168,7 +168,7 @@ def check_static_sag(machine, name, air_gap_m) -> None:
         cfg = machine.supports[name]
         sup = resolve_support(machine, name)
         raise ValueError(
-            f"support = {name!r}: the resting rotor would sag {sag:.3g} m on it, not less than the air gap "
+            f"DropCase.support = {name!r}: the resting rotor would sag {sag:.3g} m on it, not less than the air gap "
             f"air_gap_m = {air_gap_m:g} m (Ks = {sup.stiffness_N_m:.4g} N/m, moving mass "
             f"{sup.moving_mass_kg:g} kg; accepted: (share of rotor weight + moving mass) g / Ks < air_gap_m; "
             f"is [{cfg.name}] moving_mass_kg in grams or stiffness_N_m in N/mm?)")
