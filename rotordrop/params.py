@@ -241,7 +241,7 @@ class ContactParams:
         _pos(o, "contact_length_m", self.contact_length_m, 1.0)
         check_real(o, "mu_kinetic", self.mu_kinetic, 0.0, 2.0)
         check_real(o, "mu_static", self.mu_static, self.mu_kinetic, 2.0,
-                   hint="static friction must be at least the kinetic one")
+                   hint="static friction must be at least mu_kinetic")
         check_real(o, "slip_velocity_reg_m_s", self.slip_velocity_reg_m_s, 0.0, 10.0, lo_open=True)
 
 
@@ -609,8 +609,10 @@ def machine_from_dict(raw: dict, where: str = "machine", supports=None, rings=No
                     table["disks"] = tuple(ds)
                 built[sec] = _build(_SECTIONS[sec], table, f"[{sec}]")
                 table.pop("disks", None)
+            if src is None:
+                raise ValueError(f"[{sec}]: missing key(s) ['source']: a [{sec}.source] table gives a source for every key")
             if not isinstance(src, dict):
-                raise ValueError(f"[{sec}]: missing [{sec}.source] table (a source for every key)")
+                raise ValueError(f"[{sec}]: source = {src!r} must be a table [{sec}.source] (a source for every key)")
             check_keys(f"[{sec}.source]", src, set(table))
             for key, text in src.items():
                 if not isinstance(text, str):
