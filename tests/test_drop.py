@@ -55,8 +55,11 @@ def test_frictionless_undamped_drop_conserves_energy_over_many_impacts():
 
 
 def symmetric_machine():
+    from rotordrop.params import rigid_body_properties
     rotor = dataclasses.replace(MACHINE.rotor, sections_m=((72, 0.0598, 0.031),), tdb_nodes=(12, 60),
-                                amb_nodes=(21, 51), disks=(), mass_kg=15.0, transverse_inertia_kg_m2=0.7)
+                                amb_nodes=(21, 51), disks=())
+    mass, inertia = rigid_body_properties(rotor, MACHINE.material.rho)   # declared = derived (params check)
+    rotor = dataclasses.replace(rotor, mass_kg=mass, transverse_inertia_kg_m2=inertia)
     return dataclasses.replace(MACHINE, rotor=rotor)
 
 
