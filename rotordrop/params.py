@@ -649,10 +649,13 @@ def machine_from_dict(raw: dict, where: str = "machine", supports=None, rings=No
                         ds.append(_build(DiskParams, d, f"[[rotor.disks]] #{k}"))
                         sources[f"disk:{d.get('name', k)}"] = {"disk": d.get("source", "")}
                     table["disks"] = tuple(ds)
-                if sec == "bearing" and "inner_race_inertia_kg_m2" not in table and "inner_ring_inertia_kg_m2" in table:
-                    table["inner_race_inertia_kg_m2"] = race_spin_inertia(table)
+                derive = sec == "bearing" and "inner_race_inertia_kg_m2" not in table and "inner_ring_inertia_kg_m2" in table
+                if derive:                       # validated first with a placeholder, then derived from the checked values
+                    table["inner_race_inertia_kg_m2"] = 1e-6
                     derived.add("inner_race_inertia_kg_m2")
                 built[sec] = _build(_SECTIONS[sec], table, f"[{sec}]")
+                if derive:
+                    built[sec] = dataclasses.replace(built[sec], inner_race_inertia_kg_m2=race_spin_inertia(vars(built[sec])))
                 table.pop("disks", None)
             if src is None:
                 raise ValueError(f"[{sec}]: missing key(s) ['source']: a [{sec}.source] table gives a source for every key")
