@@ -90,3 +90,13 @@ def test_lagged_scheme_beyond_its_stability_limit_is_reported_not_hidden():
     # 5 kHz modes: symplectic Euler needs omega dt < 2, i.e. dt < 64 us; at 100 us the flexible rotor runs away
     r = simulate_lagged(DropCase(t_end_s=0.02), dt_s=1e-4)
     assert r.stopped is not None and r.t[-1] < 0.02 and np.all(np.isfinite(r.contact_force_N))
+
+
+def test_race_with_mass_agrees_with_the_massless_race_on_the_impact_once_its_ringing_is_averaged_out():
+    from rotordrop.drop.diagnostics import smoothed_impact_peak
+    massless = simulate(DropCase(t_end_s=0.012))
+    massive = simulate(DropCase(t_end_s=0.012, race_mass=True))
+    # the raw peaks differ: the undamped 10-20 kHz ring mode of a 61 g race rides on the impact ...
+    assert massive.contact_force_N[:, 0].max() > 1.1 * massless.contact_force_N[:, 0].max()
+    # ... the force averaged over 0.2 ms (two ring periods) is the same impact
+    assert smoothed_impact_peak(massive, 0.012) == pytest.approx(smoothed_impact_peak(massless, 0.012), rel=0.03)

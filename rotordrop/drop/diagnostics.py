@@ -36,7 +36,8 @@ from .result import IMPACT_WINDOW_S, DropResult, refined_peak
 __all__ = ["LABELS", "WHIRL_RATIO_MIN", "WHIRL_REVOLUTIONS_MIN", "WHIRL_CONTACT_FRACTION_MIN",
            "ROLLING_CONTACT_FRACTION_MIN", "ROLLING_SLIP_TOL_M_S", "Classification", "ContactEvent",
            "SpeedLoss", "classify", "whirl_indicators", "impact_peak", "contact_events",
-           "first_impact", "rolling_time", "speed_loss", "summary_row", "synthetic_result"]
+           "first_impact", "rolling_time", "speed_loss", "summary_row", "synthetic_result",
+           "smoothed_impact_peak", "RING_SMOOTHING_S"]
 
 LABELS = ("no_contact", "bouncing", "rolling", "forward_whirl", "backward_whirl")
 
@@ -310,6 +311,49 @@ def impact_peak(result, window_s: float = IMPACT_WINDOW_S) -> np.ndarray:
     sel = t <= window_s
     force = np.asarray(result.contact_force_N, dtype=float)
     return np.array([refined_peak(t[sel], force[sel, b])[1] for b in range(2)])
+
+
+#: averaging width that removes the 10-20 kHz ring mode of an inner race with mass
+#: (``DropCase(race_mass=True)``) and keeps the ~1 ms impact: 0.2 ms, two ring periods or more
+RING_SMOOTHING_S = 2e-4
+
+
+def smoothed_impact_peak(result, window_s: float = IMPACT_WINDOW_S, width_s: float = RING_SMOOTHING_S) -> np.ndarray:
+    """Peak per TDB of the contact force averaged over ``width_s`` (a moving mean), over ``[0, window_s]``.
+
+    An inner race with mass rings on its ball set at 10-20 kHz when the shaft lands on it; with
+    no damping in Eq. 5 the ringing rides on the impact. The moving mean over ``width_s`` keeps
+    the impact (about 1-3 ms long) and removes the ringing, so a massless and a massive race can
+    be compared on the force the shaft and the ball set feel over an impact.
+
+    Returns
+    -------
+    ndarray, shape (2,)
+
+    Examples
+    --------
+    A 2 ms half-sine of 1 kN with a 15 kHz ripple of +-300 N: the moving mean recovers the 1 kN.
+
+    >>> t = np.linspace(0.0, 0.01, 20001)
+    >>> f = np.where(t < 2e-3, 1e3 * np.sin(np.pi * t / 2e-3) * (1 + 0.3 * np.sin(2 * np.pi * 15e3 * t)), 0.0)
+    >>> r = synthetic_result(t, np.zeros((t.size, 2)), f, 1885.0)
+    >>> bool(abs(smoothed_impact_peak(r)[0] / 1e3 - 1) < 0.01), bool(f.max() > 1.2e3)
+    (True, True)
+    """
+    _check_result(result)
+    window_s = _check_positive("window_s", window_s)
+    width_s = _check_positive("width_s", width_s)
+    t = np.asarray(result.t, dtype=float)
+    sel = t <= window_s
+    t = t[sel]
+    n = max(int(np.ceil((t[-1] - t[0]) / (width_s / 50))), 2)
+    grid = np.linspace(t[0], t[-1], n)                      # uniform: the adaptive steps are not
+    k = max(int(round(width_s / (grid[1] - grid[0]))), 1)
+    out = np.zeros(2)
+    for b in range(2):
+        f = np.interp(grid, t, np.asarray(result.contact_force_N, dtype=float)[sel, b])
+        out[b] = np.convolve(f, np.ones(k) / k, mode="same").max()
+    return out
 
 
 def contact_events(result, b: int) -> tuple:
