@@ -81,13 +81,25 @@ plt.show()
 # bounces or whirls. *Export* writes the case file, the figure and the result.
 #
 # Things to try: choose *paper: Design_1* (the thinnest ring) and compare it with *paper: no support*;
-# set *support* to *custom* with a 0.30 mm ring and watch the drop end at the magnetic bearings; choose
-# a whirl preset and read the regime. In notebook 06 the paper's drop shows **no whirl** — bouncing,
-# then rolling at the bottom of the race — and the regime row says the same here.
+# set *support* to *custom* with a 0.30 mm ring and read why it is refused; choose a whirl preset and
+# read the regime. As notebook 06 finds, the paper's drop ($\mu_d$ = 0.1) does **not whirl**: it bounces,
+# then rolls at the bottom of the race ("rolling" over a 1 s run). At $\mu_d$ = 0.3 it goes into
+# dry-friction backward whirl (whirl ratio about -0.4 with a free race), and with a seized race the
+# whirl throws the shaft to the magnetic bearings' air gap within ~31 ms.
 
 # %%
 ex = Explorer(m, out_dir=Path(tempfile.mkdtemp()) / "explorer_export")
 display(ex.widget)
+
+# %%
+ex.preset.value = "whirl: free race, μ_d 0.3"
+free = ex.numbers
+ex.preset.value = "whirl: seized race, μ_d 0.3"
+seized = ex.result
+print(f"free race: {free['regime']}, whirl ratio {free['whirl_ratio'][0]:+.2f} / {free['whirl_ratio'][1]:+.2f}; "
+      f"seized race: {seized.stopped}")
+assert free["regime"] == ("backward_whirl", "backward_whirl") and all(-0.6 < r < -0.2 for r in free["whirl_ratio"])
+assert seized.stopped and "air gap" in seized.stopped and seized.t[-1] < 0.04
 
 # %% [markdown]
 # ## The same, driven from code
@@ -125,14 +137,14 @@ print(f"TDB1 spread over the band: first impact {100 * spread(fi):.1f} %, run ma
 assert len(ex.band) == 6 and spread(fi) < spread(rm)
 
 # %% [markdown]
-# A physical limit: a 0.30 mm custom ring is so soft (Eq. 21: $K_s \propto t^3$) that the shaft reaches
-# the magnetic bearings' air gap within a few milliseconds; the drop ends there and the explorer says
-# so in red.
+# A setting the model refuses: a 0.30 mm custom ring is so soft (Eq. 21: $K_s \propto t^3$) that the
+# resting rotor would sag on it by more than the air gap. The case is not run; the figure is cleared
+# and the sentence says why (the same check `DropCase` makes for any support).
 
 # %%
-ex.set_values({"support": "custom", "ring_thickness_mm": 0.30, "damping_ratio": 0.002})
+ex.set_values({"support": "custom", "ring_thickness_mm": 0.30, "damping_ratio": 0.0})
 display(HTML(ex.message.value))
-assert ex.result.stopped and "air gap" in ex.result.stopped and "#c00000" in ex.message.value
+assert ex.result is None and ex.figure is None and "sag" in ex.message.value
 
 # %% [markdown]
 # The instant: 6 ms into the paper's drop, during the first impact at both bearings.

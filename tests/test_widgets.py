@@ -133,10 +133,17 @@ def test_bad_value_shows_its_message(ex, monkeypatch):
 
 
 def test_amb_limit_is_said_in_red(ex):
-    ex.set_values({"support": "custom", "ring_thickness_mm": 0.3, "damping_ratio": 0.002, "t_end_s": 0.05})
+    ex.preset.value = "paper: Design_1"                             # the thinnest ring lets the shaft sink to the AMBs
+    ex.controls["t_end_s"].value = 0.05
     assert ex.result.stopped and "air gap" in ex.result.stopped
     assert "#c00000" in ex.message.value and "ended early" in ex.message.value
-    assert "magnetic bearing" in ex.message.value
+    assert "magnetic bearing" in ex.message.value and ex.image.value  # the history up to the limit is drawn
+
+
+def test_a_ring_too_soft_to_carry_the_rotor_is_refused_clearly(ex):
+    ex.set_values({"support": "custom", "ring_thickness_mm": 0.3, "damping_ratio": 0.0, "t_end_s": 0.05})
+    assert ex.result is None and ex.figure is None
+    assert "Not run" in ex.message.value and "sag" in ex.message.value and "#c00000" in ex.message.value
 
 
 def test_pin_and_compare(ex):
