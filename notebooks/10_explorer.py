@@ -76,7 +76,7 @@ plt.show()
 # $C_{s2}$), the whirl cases (a free race or a seized one with $\mu_d$ = 0.3, 1 s) and the paper-like
 # model (no gyroscopics, no damping, optionally a rigid rotor). *Pin this run* keeps the current drop
 # and overlays it (grey, dashed) on the next, with a table of the differences. *Show the instant* and
-# the time slider mark where the shaft centre, the contact point (a star, with its force) and a mark
+# the time slider (or the *play* button) mark where the shaft centre, the contact point (a star, with its force) and a mark
 # on the inner race are at that moment, so you can see the race spin up and whether the shaft rolls,
 # bounces or whirls. *Export* writes the case file, the figure and the result.
 #

@@ -184,6 +184,13 @@ def test_time_slider_marks_the_instant(ex):
     if s["in_contact"][0]:
         assert any(ln.get_label().startswith("contact,") for ln in ax.lines)
     assert any(ln.get_label().startswith("race mark") for ln in ax.lines)
+    ex.time_on.value = False
+    from rotordrop.explorer.app import PLAY_FRAMES
+    ex.play.value = PLAY_FRAMES // 2                               # the play button walks the slider
+    assert ex.time_on.value and ex.time_ms.value == pytest.approx(ex.time_ms.max / 2)
+    s = instant(ex.result, ex.time_ms.value / 1e3)
+    dot = next(ln for ln in ex.figure.axes[0].lines if ln.get_label() == "shaft centre at t")
+    assert np.allclose(dot.get_xydata()[0], s["shaft_m"][0] * 1e3)
 
 
 def test_export_round_trips_through_drop_case(ex, tmp_path):

@@ -25,6 +25,8 @@ __all__ = ["Explorer", "run", "NO_PRESET"]
 NO_PRESET = "(choose a preset)"
 #: the phase band starts worker processes by default only on machines with more cores than this
 POOL_MIN_CORES = 2
+#: steps of the play button over a run (each one redraws the figure, ~0.3-0.8 s)
+PLAY_FRAMES = 40
 #: resolution of the figure on screen (PNG)
 DPI = 90
 _FORMATS = {"speed_rpm": ".0f", "drop_phase_deg": ".0f", "air_gap_um": ".0f"}
@@ -61,9 +63,9 @@ class Explorer:
     workers : int, optional
         Processes for the phase band; 1 runs the band here, one drop after the other. Default:
         the cores available (at most ``band_size``) on a machine with more than ``POOL_MIN_CORES``
-        cores, else 1: on 2 shared cores a 2-process pool lost to the plain loop (6 x 0.2 s drops:
-        3.8 s with the pool warm, 7.7 s with its start-up, against 0.9-1.5 s in the loop;
-        6 x 1 s: 3.8 s against 2.6 s).
+        cores, else 1: on 2 cores shared with other work a 2-process pool did not pay reliably
+        (6 x 0.2 s drops: 3.0-7.7 s with the pool against 0.9-4.6 s in the loop; 6 x 1 s: 3.8-10.5 s
+        against 2.6-8.3 s, depending on the load).
     band_size : int
         Drop phases in the phase band (4-8 recommended).
     out_dir : path-like
@@ -90,6 +92,7 @@ class Explorer:
         self.time_on = w.Checkbox(value=False, description="show the instant", indent=False)
         self.time_ms = w.FloatSlider(value=0.0, min=0.0, max=v0["t_end_s"] * 1e3, step=0.05, description="t [ms]",
                                      continuous_update=False, readout_format=".2f", disabled=True, **wide)
+        self.play = w.Play(value=0, min=0, max=PLAY_FRAMES, step=1, interval=800, description="play")
         self.buttons = {k: w.Button(description=d) for k, d in (
             ("pin", "pin this run"), ("unpin", "unpin"), ("band", f"phase band ({band_size})"), ("export", "export"))}
         self.progress = w.IntProgress(value=0, min=0, max=band_size, description="band", layout=w.Layout(display="none"))
@@ -103,11 +106,12 @@ class Explorer:
         self.preset.observe(self._preset_chosen, names="value")
         self.time_on.observe(self._time_changed, names="value")
         self.time_ms.observe(self._time_changed, names="value")
+        self.play.observe(self._play_step, names="value")
         for k, b in self.buttons.items():
             b.on_click(getattr(self, f"_on_{k}"))
         left = w.VBox([self.preset, *[c[k] for k in ("speed_rpm", "mu_kinetic", "support", *RING_SLIDERS,
                                                       "air_gap_um", "eccentricity_um", "drop_phase_deg", "t_end_s")],
-                       *[c[k] for k in TOGGLES], w.HBox([self.time_on]), self.time_ms])
+                       *[c[k] for k in TOGGLES], w.HBox([self.time_on, self.play]), self.time_ms])
         right = w.VBox([self.message, self.numbers_html, w.HBox(list(self.buttons.values())), self.progress,
                         self.band_html, self.compare_html, self.export_html, self.status])
         self.widget = w.VBox([w.HBox([left, right]), self.image])
@@ -151,6 +155,16 @@ class Explorer:
     def _time_changed(self, _change):
         self.time_ms.disabled = not self.time_on.value
         if self.result is not None and not self._hold:
+            self._draw()
+
+    def _play_step(self, change):
+        """The play button walks the time slider over the run in ``PLAY_FRAMES`` steps."""
+        self._hold = True
+        self.time_on.value = True
+        self.time_ms.disabled = False
+        self.time_ms.value = self.time_ms.max * change["new"] / PLAY_FRAMES
+        self._hold = False
+        if self.result is not None:
             self._draw()
 
     def _on_pin(self, _b=None):
