@@ -442,16 +442,18 @@ def run_sweep(cases, out_dir, executor: Executor | None = None, workers: int | N
                         finish(row, data)
                 clean = True
             finally:
-                # an interrupt keeps what already finished: store every completed case first
-                for fut, (k, c) in list(pending.items()):
-                    if fut.done() and not fut.cancelled() and fut.exception() is None:
-                        finish(*fut.result())
-                    else:
-                        fut.cancel()
-                if own and clean:
-                    executor.shutdown(wait=True)
-                elif own:                        # an interrupt or error: no worker outlives the sweep
-                    _terminate(executor)
+                try:
+                    # an interrupt keeps what already finished: store every completed case first
+                    for fut, (k, c) in list(pending.items()):
+                        if fut.done() and not fut.cancelled() and fut.exception() is None:
+                            finish(*fut.result())
+                        else:
+                            fut.cancel()
+                finally:
+                    if own and clean:
+                        executor.shutdown(wait=True)
+                    elif own:                    # an interrupt or error: no worker outlives the sweep
+                        _terminate(executor)
     finally:
         if bar is not None:
             bar.close()

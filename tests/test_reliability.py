@@ -289,3 +289,25 @@ def test_killed_sweep_leaves_no_process_behind(tmp_path):
                 pass
         if proc.poll() is None:
             proc.kill()
+
+
+def test_pool_is_torn_down_when_the_sweep_stops_early(tmp_path):
+    import psutil
+    me = psutil.Process()
+    before = {p.pid for p in me.children(recursive=True)}
+
+    class Stop(Exception):
+        pass
+
+    def stop(row):
+        raise Stop
+    cases = [DropCase(t_end_s=0.2, drop_phase_rad=0.1 * i) for i in range(6)]
+    with pytest.raises(Stop):
+        run_sweep(cases, tmp_path, workers=2, progress=False, on_result=stop)
+    # spawn (if this process has threads) also starts multiprocessing's resource tracker, which
+    # lives as long as this process does: only the workers must be gone
+    workers = [p for p in me.children(recursive=True)
+               if p.pid not in before and "resource_tracker" not in " ".join(p.cmdline())]
+    _, alive = psutil.wait_procs(workers, timeout=10)
+    assert not alive
+    assert len(list(tmp_path.glob("*.json"))) >= 1          # what finished is kept
