@@ -29,13 +29,12 @@ __all__ = ["DropCase", "load_case", "DEFAULT_MODES_PER_PLANE"]
 #: modes per bending plane when ``n_modes`` is None: every planar free-free mode below
 #: ``fe.DEFAULT_CUTOFF_HZ`` (5 kHz; 7 modes for the paper rotor). Convergence: notebooks 01, 06.
 DEFAULT_MODES_PER_PLANE = None
-#: default runaway guard: a penetration of a quarter of the air gap (~40 kN in Eq. 5)
-RUNAWAY_PENETRATION_OF_GAP = 0.25
 
 _FROM_MACHINE = {
     "speed_rpm": ("operation", "speed_rpm"),
     "eccentricity_m": ("operation", "eccentricity_m"),
     "air_gap_m": ("operation", "air_gap_m"),
+    "amb_air_gap_m": ("operation", "amb_air_gap_m"),
     "mu_kinetic": ("contact", "mu_kinetic"),
     "mu_static": ("contact", "mu_static"),
     "slip_velocity_reg_m_s": ("contact", "slip_velocity_reg_m_s"),
@@ -78,7 +77,15 @@ class DropCase:
         the mode count (to 0.1 % from 7 modes instead of ~3 %), at about 3x the steps, since the
         vectors' 12.6 kHz sets the stability limit.
     max_penetration_m : float, optional
-        Shaft/race penetration treated as a runaway failure; defaults to a quarter of the air gap.
+        A stated structural limit on the shaft/race penetration: a drop that exceeds it ends there
+        (``DropResult.stopped``). None (default): no limit; the drop ends early only where the
+        shaft reaches the magnetic bearing's air gap ``amb_air_gap_m`` at an AMB node.
+    amb_air_gap_m : float, optional
+        Radial air gap of the magnetic bearings [m] (the machine's, 0.2 mm): the physical end of a
+        drop whose shaft travels that far at an AMB node.
+    race_mass : bool
+        Give the inner races their mass back (translation as states, ``bearing.inner_race_mass_kg``)
+        instead of the quasi-static massless race; about 5-10x the steps, for checks.
     """
     machine: Machine | None = None
     support: str = "rigid"
@@ -99,6 +106,8 @@ class DropCase:
     axial: bool = True
     residual_flexibility: bool = False
     max_penetration_m: float | None = None
+    amb_air_gap_m: float | None = None
+    race_mass: bool = False
 
     def __post_init__(self):
         o = "DropCase"
@@ -125,8 +134,6 @@ class DropCase:
         for name, (sec, key) in _FROM_MACHINE.items():
             if getattr(self, name) is None:
                 object.__setattr__(self, name, getattr(getattr(m, sec), key))
-        if self.max_penetration_m is None:
-            object.__setattr__(self, "max_penetration_m", RUNAWAY_PENETRATION_OF_GAP * self.air_gap_m)
         check_choice(o, "support", self.support, set(m.supports) | {"rigid"})
         check_real(o, "speed_rpm", self.speed_rpm, 0.0, 2e5)
         check_real(o, "t_end_s", self.t_end_s, 0.0, 20.0, lo_open=True,
@@ -149,8 +156,11 @@ class DropCase:
             check_int(o, "n_modes", self.n_modes, 2, 20)
         check_real(o, "rtol", self.rtol, 0.0, 1e-2, lo_open=True)
         check_real(o, "atol_m", self.atol_m, 0.0, 1e-6, lo_open=True)
-        check_real(o, "max_penetration_m", self.max_penetration_m, 0.0, 1e-2, lo_open=True)
-        for name in ("gyroscopic", "axial", "residual_flexibility"):
+        if self.max_penetration_m is not None:
+            check_real(o, "max_penetration_m", self.max_penetration_m, 0.0, 1e-2, lo_open=True, hint="is it in mm?")
+        check_real(o, "amb_air_gap_m", self.amb_air_gap_m, self.air_gap_m, 1e-2, lo_open=True,
+                   hint="the magnetic bearing's air gap must exceed the touchdown-bearing air_gap_m; is it in mm?")
+        for name in ("gyroscopic", "axial", "residual_flexibility", "race_mass"):
             if not isinstance(getattr(self, name), bool):
                 raise ValueError(f"{o}.{name} = {getattr(self, name)!r} must be true or false")
         check_static_sag(m, self.support, self.air_gap_m)
@@ -159,7 +169,7 @@ class DropCase:
         """A copy with ``changes``, re-deriving every field that was filled from the machine.
 
         Unlike ``dataclasses.replace``, a new ``mu_kinetic`` re-derives ``mu_static`` (when it was
-        not given) and a new ``air_gap_m`` re-derives the runaway guard.
+        not given).
 
         >>> DropCase(t_end_s=0.1).replace(mu_kinetic=0.2).mu_static
         0.3
@@ -182,13 +192,49 @@ _NUMBERS = {"speed_rpm", "t_end_s", "eccentricity_m", "air_gap_m", "mu_kinetic",
             "slip_velocity_reg_m_s", "modal_damping_ratio", "radial_clearance_m", "drop_phase_rad", "rtol",
             "atol_m", "max_penetration_m"}
 _CASE_FIELDS = {f.name for f in dataclasses.fields(DropCase)} - {"machine"}
+#: derived machine fields a case file may set directly
+_OVERRIDABLE = {"bearing": {"inner_race_inertia_kg_m2"}}
+_SUPPORT_KEYS = {"kind", "ring", "thickness_m", "stiffness_N_m", "damping_ratio", "moving_mass_kg", "source"}
+
+
+def _case_supports(tables) -> tuple:
+    """``(supports, rings)``: the bundled ones plus the case file's ``[supports.NAME]`` tables."""
+    from ..params import SupportConfig, load_supports, load_tolerance_rings
+    supports, rings = load_supports(), load_tolerance_rings()
+    if not isinstance(tables, dict):
+        raise ValueError("supports must be a table of [supports.NAME] tables")
+    for name, t in tables.items():
+        if not isinstance(t, dict):
+            raise ValueError(f"[supports.{name}] must be a table")
+        check_keys(f"[supports.{name}]", t, _SUPPORT_KEYS, required=("kind",))
+        t = {"source": f"case file: support {name}", **t}
+        thickness = t.pop("thickness_m", None)
+        if thickness is not None:
+            ring = t.get("ring")
+            if ring not in rings:
+                raise ValueError(f"[supports.{name}].ring = {ring!r} is not one of {sorted(rings)} "
+                                 "(thickness_m makes a variant of a Table 5 design)")
+            rings[f"{name}_ring"] = dataclasses.replace(rings[ring], design=f"{name}_ring",
+                                                        thickness_m=check_real(f"[supports.{name}]", "thickness_m",
+                                                                               thickness, 0.0, 0.05, lo_open=True,
+                                                                               hint="is it in mm?"))
+            t["ring"] = f"{name}_ring"
+        try:
+            supports[name] = SupportConfig(name=name, **t)
+        except TypeError as exc:
+            raise ValueError(f"[supports.{name}]: {exc}") from None
+    return supports, rings
 
 
 def load_case(path, **overrides) -> DropCase:
     """Read a case TOML: a ``[case]`` table of DropCase fields and machine sections to override.
 
     Machine sections (``[bearing]``, ``[contact]``, ...) override the bundled machine field by
-    field; every key must exist in the bundled machine and is validated like ``data/``.
+    field; every key must exist in the bundled machine and is validated like ``data/``, except the
+    derived ``[bearing] inner_race_inertia_kg_m2`` (give it to seize the race: 1.0 kg m^2).
+    ``[supports.NAME]`` tables add support configurations in the format of ``data/supports.toml``;
+    one with ``ring`` and ``thickness_m`` is that Table 5 design at another thickness (Ks by
+    Eq. 21), stored as ring ``NAME_ring`` like ``rotordrop.sweep.with_support`` does.
     """
     path = Path(path)
     raw = _read_toml(path)
@@ -196,18 +242,19 @@ def load_case(path, **overrides) -> DropCase:
     try:
         case_fields = dict(raw.pop("case", {}))
         check_keys("[case]", case_fields, _CASE_FIELDS, required=())
+        supports, rings = _case_supports(raw.pop("supports", {}))
         merged = base                            # a fresh parse: edit it in place
         for sec, table in raw.items():
             check_keys("case file", {sec}, set(base), required=())
             if not isinstance(table, dict):
                 raise ValueError(f"[{sec}] must be a table")
-            check_keys(f"[{sec}]", table, set(base[sec]) - {"source"}, required=())
+            check_keys(f"[{sec}]", table, set(base[sec]) - {"source"} | _OVERRIDABLE.get(sec, set()), required=())
             for key, value in table.items():
                 merged[sec][key] = value
                 merged[sec].setdefault("source", {})[key] = f"case file {path.name}"
     except ValueError as exc:
         raise ValueError(f"{path}: {exc}") from None
-    machine = machine_from_dict(merged, str(path))
+    machine = machine_from_dict(merged, str(path), supports=supports, rings=rings)
     case_fields.update(overrides)
     try:
         return DropCase(machine=machine, **case_fields)
