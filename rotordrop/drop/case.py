@@ -190,7 +190,7 @@ class DropCase:
 
 _NUMBERS = {"speed_rpm", "t_end_s", "eccentricity_m", "air_gap_m", "mu_kinetic", "mu_static",
             "slip_velocity_reg_m_s", "modal_damping_ratio", "radial_clearance_m", "drop_phase_rad", "rtol",
-            "atol_m", "max_penetration_m"}
+            "atol_m", "max_penetration_m", "amb_air_gap_m"}
 _CASE_FIELDS = {f.name for f in dataclasses.fields(DropCase)} - {"machine"}
 #: derived machine fields a case file may set directly
 _OVERRIDABLE = {"bearing": {"inner_race_inertia_kg_m2"}}
