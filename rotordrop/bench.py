@@ -16,7 +16,10 @@ numba compile warm-up. Reported (one JSON object with ``--json``):
   and ``speedup_vs_solve_ivp`` = that per-simulated-second cost divided by the kernel's over the
   same window (integration only, model assembly excluded on both sides);
 * ``whirl_real_time_factor``: the same for the whirl case (free race, mu_kinetic 0.3, drop phase
-  0, ``t_end_s``): dry-friction backward whirl, with ``whirl_steps`` and ``whirl_label``.
+  0, ``t_end_s``): dry-friction backward whirl, with ``whirl_steps`` and ``whirl_label``;
+* ``sweep_parallel_speedup``: wall time of 16 short drops (0.05 s, distinct drop phases, fresh
+  stores) through ``run_sweep`` serial over the same on 2 local workers, with the 1-minute load
+  average of the machine at the time (``sweep_parallel_speedup``).
 """
 from __future__ import annotations
 
