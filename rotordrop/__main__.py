@@ -1,4 +1,4 @@
-"""Command line: ``python -m rotordrop reproduce | drop | sweep | bench``.
+"""Command line: ``python -m rotordrop reproduce | drop | sweep | bench | book``.
 
 Bad input (a missing file, a value out of range) exits with status 2 and one line naming the
 field; no traceback.

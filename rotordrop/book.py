@@ -1,36 +1,104 @@
 """Run the book's notebooks (jupytext ``notebooks/NN_name.py``) in a real Jupyter kernel.
 
-Used by ``python -m rotordrop reproduce`` and by the test suite. A cell that produces no reply
-within ``CELL_TIMEOUT_S`` (no cell of the book needs a tenth of it) is a lost kernel message, not a
-failing cell: kernel/client pairs occasionally stall on this machine (seen with ipykernel 7,
-pinned to 6.x since). Such a notebook runs once more in a fresh kernel, with a warning; a cell
-that raises is never retried.
+Used by ``python -m rotordrop reproduce``, by the test suite (which hands the converted
+``.ipynb`` twins to nbmake) and by ``python -m rotordrop book`` (which reuses any twin that is
+*fresh*: executed without error against the current notebook, package and data).
+
+A cell that produces no reply within ``CELL_TIMEOUT_S`` (no cell of the book needs a tenth of it)
+is a lost kernel message, not a failing cell: kernel/client pairs occasionally stall on this
+machine (seen with ipykernel 7, pinned to 6.x since). Such a notebook runs once more in a fresh
+kernel, with a warning; a cell that raises is never retried.
 """
 from __future__ import annotations
 
+import hashlib
 import warnings
 from pathlib import Path
 
-NOTEBOOK_DIR = Path(__file__).resolve().parent.parent / "notebooks"
+ROOT = Path(__file__).resolve().parent.parent
+NOTEBOOK_DIR = ROOT / "notebooks"
 CELL_TIMEOUT_S = 400
+# everything a notebook's outputs depend on besides its own text: the physics, the inputs and the
+# pinned environment (myst-nb's own cache keys on cell text only, so it would go stale)
+KEY_INPUTS = ("rotordrop", "data", "environment.txt")
+KEY_FIELD = "rotordrop_execution_key"
 
 
 def notebooks() -> list:
-    """The book's notebook sources, in reading order."""
-    return sorted(NOTEBOOK_DIR.glob("[0-9][0-9]_*.py"))
+    """The book's notebook sources, in reading order (``05b_...`` sorts after ``05_...``).
+
+    >>> [p.stem for p in notebooks()][:2]
+    ['00_index', '01_rotor_fe_model']
+    """
+    return sorted(NOTEBOOK_DIR.glob("[0-9][0-9]*_*.py"))
+
+
+def _inputs_digest() -> str:
+    h = hashlib.sha256()
+    for name in KEY_INPUTS:
+        top = ROOT / name
+        files = [top] if top.is_file() else sorted(p for p in top.rglob("*") if p.is_file())
+        for p in files:
+            if "__pycache__" in p.parts or p.suffix == ".pyc":
+                continue
+            h.update(p.relative_to(ROOT).as_posix().encode() + b"\0" + p.read_bytes() + b"\0")
+    return h.hexdigest()
+
+
+def execution_key(path, inputs_digest: str | None = None) -> str:
+    """Content key of one notebook's outputs: its source text plus ``KEY_INPUTS``.
+
+    Changing a notebook, any file of the package or of ``data/``, or the environment changes it.
+
+    >>> p = notebooks()[0]
+    >>> execution_key(p) == execution_key(p) and len(execution_key(p)) == 64
+    True
+    """
+    digest = inputs_digest or _inputs_digest()
+    return hashlib.sha256(Path(path).read_bytes() + digest.encode()).hexdigest()
+
+
+def twin(path) -> Path:
+    """The ``.ipynb`` twin of a notebook source (git-ignored; executed outputs land there)."""
+    return Path(path).with_suffix(".ipynb")
+
+
+def write_twin(path, key: str | None = None) -> Path:
+    """Convert ``path`` to its unexecuted ``.ipynb`` twin (one way; the ``.py`` is untouched)."""
+    import jupytext
+    nb = jupytext.read(path)
+    nb.metadata[KEY_FIELD] = key or execution_key(path)
+    nb.metadata.setdefault("kernelspec", {"name": "python3", "display_name": "Python 3", "language": "python"})
+    out = twin(path)
+    jupytext.write(nb, out, fmt="ipynb")
+    return out
+
+
+def is_fresh(path, inputs_digest: str | None = None) -> bool:
+    """Whether the twin of ``path`` holds a complete, error-free run of the current inputs."""
+    import nbformat
+    t = twin(path)
+    if not t.exists():
+        return False
+    nb = nbformat.read(t, as_version=4)
+    if nb.metadata.get(KEY_FIELD) != execution_key(path, inputs_digest):
+        return False
+    code = [c for c in nb.cells if c.cell_type == "code" and c.source.strip()]
+    return all(c.get("execution_count") is not None for c in code) and not any(
+        o.get("output_type") == "error" for c in code for o in c.get("outputs", []))
 
 
 def _execute_once(path: Path, timeout_s: float):
-    import jupytext
     import nbformat
     from nbclient import NotebookClient
-    nb = jupytext.read(path)
+    key = execution_key(path)
+    nb = nbformat.read(write_twin(path, key), as_version=4)
     client = NotebookClient(nb, timeout=timeout_s, kernel_name="python3",
                             resources={"metadata": {"path": str(path.parent)}})
     try:
         client.execute()
     finally:
-        nbformat.write(nb, path.with_suffix(".ipynb"))     # the executed twin, outputs included
+        nbformat.write(nb, twin(path))     # the executed twin, outputs (or the error) included
 
 
 def execute_notebook(path, timeout_s: float = CELL_TIMEOUT_S) -> None:
@@ -42,3 +110,15 @@ def execute_notebook(path, timeout_s: float = CELL_TIMEOUT_S) -> None:
     except CellTimeoutError as exc:
         warnings.warn(f"{path.name}: no reply within {timeout_s:g} s ({exc}); running it once more")
         _execute_once(path, timeout_s)
+
+
+def ensure_executed(paths=None, progress=print) -> list:
+    """Execute every notebook whose twin is not fresh; return the names of those executed."""
+    digest = _inputs_digest()
+    ran = []
+    for p in paths or notebooks():
+        if not is_fresh(p, digest):
+            progress(f"[book] executing {p.name} ...")
+            execute_notebook(p)
+            ran.append(p.name)
+    return ran

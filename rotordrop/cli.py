@@ -112,9 +112,24 @@ def _sweep(args):
     return 1 if rep.failed else 0
 
 
+def _book_args(p):
+    p.add_argument("--out", help="folder for the HTML book (default: build/book; open its index.html)")
+    p.add_argument("--no-strict", action="store_true", help="let Sphinx warnings pass (CI treats them as errors)")
+
+
+def _book(args):
+    from .book_html import DEFAULT_OUT, build
+    out = build(args.out or DEFAULT_OUT, strict=not args.no_strict,
+                progress=lambda msg: print(msg, flush=True))
+    fetched = sum(out["vendor_bytes"].values()) / 1e6
+    print(f"[book] built {out['index']} in {out['total_s']:.1f} s (notebooks {out['stage_s']:.1f} s; "
+          f"JavaScript from npm: {fetched:.1f} MB of tarballs, cached in build/)")
+
+
 COMMANDS = {"reproduce": (_reproduce_args, _reproduce), "drop": (_drop_args, _drop),
-            "bench": (_bench_args, _bench), "sweep": (_sweep_args, _sweep)}
+            "bench": (_bench_args, _bench), "sweep": (_sweep_args, _sweep), "book": (_book_args, _book)}
 HELP = {"reproduce": "regenerate every figure and the paper-versus-ours table",
         "drop": "simulate one drop, save the result and its figures, print the peaks",
         "bench": "measure the drop engine's speed on the reference case",
-        "sweep": "run a grid of drops locally or on a dask cluster; resumable, one result file per case"}
+        "sweep": "run a grid of drops locally or on a dask cluster; resumable, one result file per case",
+        "book": "build the offline HTML book into build/book (reuses the notebooks the tests executed)"}
