@@ -181,11 +181,11 @@ display(Markdown(f"""
 | **modal reduction**, {n_default} planar modes per plane (all below 5 kHz) | 292 FE DOF are far more than the contact can excite; the cut-off is ~10× the rotor's bounce on its TDBs | free-free modes {', '.join(f'{v:.0f}' for v in ff[2:n_default])} Hz (first bending {ff[2]:.0f} Hz vs 300 Hz spin); bounce on the TDBs ≈ {f_bounce:.0f} Hz; convergence in §4 |
 | **gyroscopics at the current speed** | Eq. 1 has $\\omega G$; the paper dropped it, we keep it (one matrix-vector product per call) | $J_p$ = {J_p:.4f} kg m² from the FE geometry |
 | **quasi-static (massless) inner race**, Newton each call | a {b.inner_race_mass_kg * 1e3:.0f} g ring between contact and ball set rings at {f_race[W_b[0]] / 1e3:.0f}–{f_race[2000.0] / 1e3:.0f} kHz; resolving it explicitly needs $h\\omega \\lesssim 1$, i.e. steps of {1e6 / (2 * math.pi * f_race[2000.0]):.0f} µs or less (against the ~40 µs used), while its inertia force at the {f_bounce:.0f} Hz bounce is $(f_b/f_r)^2$ ≈ {100 * (f_bounce / f_race[W_b[0]]) ** 2:.2f} % of the spring force | series stiffness {k_series[W_b[0]][2]:.2e} N/m at {W_b[0]:.0f} N, {k_series[2000.0][2]:.2e} N/m at 2 kN |
-| **race spin a state, regularised Coulomb friction** | Eq. 9 jumps from $+\\mu_d$ to $-\\mu_d$ at $v_s = 0$: as an ODE it is ill-posed while the race rolls with the shaft; the stick band makes it continuous | $v_\\text{{reg}}$ = {m.contact.slip_velocity_reg_m_s} m/s = {100 * m.contact.slip_velocity_reg_m_s / v_surf:.2f} % of the {v_surf:.1f} m/s surface speed; stick-band rate $R_i^2\\mu_s F_n/(J_i v_\\text{{reg}})$ = {lam[0.05]:.2e} 1/s at the static load ({lam[0.05] * h_stable:.2f} per stable step; {lam[0.003] * h_stable:.1f} for $v_\\text{{reg}}$ = 0.003 m/s, which then sets the step) |
+| **race spin a state, regularised Coulomb friction** | Eq. 9 jumps from $+\\mu_k$ to $-\\mu_k$ at $v_s = 0$: as an ODE it is ill-posed while the race rolls with the shaft; the stick band makes it continuous | $v_\\text{{reg}}$ = {m.contact.slip_velocity_reg_m_s} m/s = {100 * m.contact.slip_velocity_reg_m_s / v_surf:.2f} % of the {v_surf:.1f} m/s surface speed; stick-band rate $R_i^2\\mu_s F_n/(J_i v_\\text{{reg}})$ = {lam[0.05]:.2e} 1/s at the static load ({lam[0.05] * h_stable:.2f} per stable step; {lam[0.003] * h_stable:.1f} for $v_\\text{{reg}}$ = 0.003 m/s, which then sets the step) |
 | **race translational velocity = outer race's** | the quasi-static offset $d$ moves by micrometres; its rate is dropped from $v_s$ | measured in §2: tens of mm/s during impacts (while the slip is tens of m/s), a few mm/s while rolling |
 | **DOPRI5, adaptive**, steps capped at $1/\\omega_\\text{{max}}$ | error control on every state; the cap keeps undamped stiff modes inside the explicit stability region | cap ≈ {h_stable * 1e6:.0f} µs for {n_default} modes |
 """))
-assert 10e3 < f_race[W_b[0]] < f_race[2000.0] < 25e3     # the 10-20 kHz ring mode of DESIGN.md
+assert 10e3 < f_race[W_b[0]] < f_race[2000.0] < 25e3     # the 10-20 kHz ring mode of a 0.1 kg race
 assert ff[2] > 300.0                                        # first bending above the spin frequency
 
 # %% [markdown]
@@ -377,7 +377,7 @@ for name, val in lat.items():
     ax.plot(t, val * 1e3, lw=0.8, label=name)
 ax.set_xlabel("t [s]")
 ax.set_ylabel("energy [mJ]")
-ax.set_title("lateral and axial: the 0.1 mm fall releases only ~34 mJ")
+ax.set_title(f"lateral and axial: gravity releases only tens of mJ ($mgc$ = {m.rotor.mass_kg * G_ACC * gap * 1e3:.1f} mJ across the gap)")
 ax.legend(fontsize=8, loc="center right")
 fig.tight_layout()
 fig.savefig(FIG / "fig06_energy.png", dpi=120)
@@ -535,7 +535,8 @@ assert float(delta_c(paper["peak_Fc_conclusions_nosupport"]["value"])) > 50 * ga
 #   units. 1.807e7 N is the Fig. 12 value times 1000 (most likely a kN/N slip). It would need a
 #   6 mm penetration, more than 60 gaps, and 84 kJ: practically all of our rotor's spin energy.
 #   It is not a contact force.
-# * **None of them fits a 0.1 mm drop.** The fall delivers 14–17 mJ per bearing. Storing
+# * **None of them fits a 0.1 mm drop.** The fall across the gap releases $mgc$ = 31.4 mJ for the
+#   whole rotor, 14–17 mJ per bearing by each bearing's share of the weight (the table above). Storing
 #   18 kN in the series spring takes 0.42 J (24× as much), and 121 kN takes 10 J (600×), the
 #   equivalent of an impact at 1.1 m/s, i.e. a drop of about 60 mm. The unbalance (142 N) and the weight
 #   (314 N) are two orders of magnitude below these forces, and a synchronous whirl around the
