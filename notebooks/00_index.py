@@ -28,6 +28,7 @@
 # | 03_touchdown_bearing | Hertz point contacts, δ*, ball-set forces (Eqs. 14–20), the K_b of Table 3 |
 # | 04_support_design | tolerance-ring stiffness and damping (Eqs. 21–22, 42), Tables 5–6 |
 # | 05_axial_thrust | impeller thrust (Eqs. 23–31), axial contact (Eqs. 32–34) |
+# | 05b_toy_model | toy model: a rigid rotor on two Eq. 5 springs in a page of scipy, beside the engine's first impact |
 # | 06_rotor_drop | the drop (Eq. 1), Figs. 9–11, convergence, whirl |
 # | 07_support_study | Table 6 displacements and Fig. 12 contact forces for the supports |
 # | 08_bearing_life | rating life (Eqs. 40–41, ISO 281) and damage per drop |
@@ -40,7 +41,9 @@
 # . .venv/bin/activate && python -m pytest
 # ```
 # The first regenerates every figure and `figures/reproduction_summary.json` (+ `.md`); the second
-# runs the unit tests, the doctests and every notebook top to bottom.
+# runs the unit tests, the doctests and every notebook top to bottom (through nbmake).
+# `python -m rotordrop book` then builds this book as HTML into `build/book/index.html`, and
+# `jupyter lab` opens the notebooks (the `.py` files open as notebooks).
 
 # %% [markdown]
 # ## Where each part of the paper is implemented
@@ -71,9 +74,11 @@ IMPLEMENTATION = [
 
 
 def status(module, notebook):
-    mod = module.split(" ")[0]
+    # "rotordrop.drop, rotordrop.plots" or "rotordrop.params / data/machine.toml": every module named
+    mods = [w.strip() for w in module.replace("/", ",").split(",")]
+    mods = [w.split(" ")[0] for w in mods if w.startswith("rotordrop")]
     ok_mod = True
-    if mod.startswith("rotordrop"):
+    for mod in mods:
         try:
             import_module(mod)
         except ImportError:
@@ -91,7 +96,8 @@ display(Markdown(table))
 
 # %% [markdown]
 # ## Assumptions where the paper is silent
-# Every assumed value, as recorded in `data/` (see also `../shared/paper/NOTES.md`).
+# Every assumed value, as recorded in `data/`; what the paper leaves out or gets wrong is collected
+# in the book's *Notes on the paper* (`docs/paper_notes.md`).
 
 # %%
 import rotordrop  # noqa: E402
@@ -101,4 +107,4 @@ assumed = machine.assumptions()
 display(Markdown("| section | key | reason |\n|---|---|---|\n" +
                  "\n".join(f"| {s} | {k} | {v.removeprefix('ASSUMPTION: ')} |" for s, k, v in assumed)))
 assert len(assumed) >= 20, "every value the paper does not give is marked as an assumption"
-assert all(r[-1] == "done" for r in rows if r[2] in ("rotordrop.fe", "rotordrop.contact", "rotordrop.bearing")), rows
+assert all(r[-1] == "done" for r in rows), [r for r in rows if r[-1] != "done"]

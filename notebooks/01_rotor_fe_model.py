@@ -144,11 +144,11 @@ kappa = shear_coefficient(e[1], e[2], mat.nu)
 phi = 12 * mat.E * I / (kappa * mat.G * A * e[0] ** 2)
 print(f"element 12: L = {e[0]*1e3:.3f} mm, Do = {e[1]*1e3:.1f} mm, Di = {e[2]*1e3:.1f} mm, "
       f"kappa = {kappa:.4f}, phi = {phi:.3f}")
-np.set_printoptions(precision=4, linewidth=130, suppress=False)
+# three significant digits in 10 characters: each 8-column row fits in 80 characters, on a page too
 for name, X, unit in (("M_e [kg, kg m, kg m^2]", M_e, 1.0), ("K_e / 1e9 [N/m, N, N m]", K_e, 1e-9),
                       ("G_e * 1e6 [kg m^2 (rot), ...]", G_e, 1e6)):
     print(name)
-    print(X * unit)
+    print(np.array2string(X * unit, max_line_width=88, formatter={"float_kind": lambda v: f"{v:9.3g}"}))
 assert np.allclose(M_e, M_e.T) and np.allclose(K_e, K_e.T) and np.allclose(G_e, -G_e.T)
 
 # %% [markdown]
@@ -352,7 +352,7 @@ assert above.min() > 1.5 * RUN_HZ                         # first bending critic
 # (cylindrical and conical, at a few tens of Hz on soft magnetic bearings) and **subcritical**
 # with respect to the first bending mode, whose forward branch crosses 1× at about 550 Hz,
 # more than 80 % above the running speed. This is the usual design of an AMB compressor. The paper does
-# not report its rotor's modes, so there is nothing to compare with; DESIGN.md warns that results
+# not report its rotor's modes, so there is nothing to compare with; results would
 # change a lot if 300 Hz sits close to a bending mode — with this geometry it does not.
 #
 # ## Gyroscopics on and off
@@ -445,8 +445,11 @@ assert np.allclose(basis.phi.T @ rotor.M @ basis.phi, np.eye(2 * basis.n_modes_p
 # With the rule (7 normal modes per plane for this rotor: 2 rigid + 5 bending below 5 kHz)
 # plus the two residual vectors, the supported frequencies and the TDB receptance are within
 # $10^{-3}$ of the full model even for a 1 GN/m contact; the normal modes alone are off by
-# more than a per cent there. The highest frequency of the basis (~12.6 kHz) is well below
-# the ~10–20 kHz ring of the inner race, so the reduced rotor does not set the time step.
+# more than a per cent there. The highest frequency of this basis (~12.6 kHz, with the residual
+# vectors) lies *inside* the 10–20 kHz band where a 0.1 kg inner race would ring on its ball set,
+# not below it. Neither sets the step of the default drop: the engine keeps the 7 normal modes
+# per plane (below 5 kHz) and treats the races as massless (chapter 06); the residual vectors are
+# an option (`DropCase(residual_flexibility=True)`).
 #
 # **Damping.** `C` holds only bearing damping. The flexible modes get modal damping
 # $2\zeta\omega$ with $\zeta = 0.005$ (`[rotor] modal_damping_ratio`, ASSUMPTION: light

@@ -35,7 +35,7 @@
 # expression with the signed values $F_n \to -F_n$ (Eq. 7: the normal force pushes the shaft back
 # towards the race centre) and $F_t \to -F_t$ (friction opposes the slip).
 #
-# **A sign the paper counts twice.** Eq. 9 gives $\mu_r = -\mu_d$ when $v_s < v_i$ *and*
+# **A sign the paper counts twice.** Eq. 9 gives $\mu_r = -\mu_k$ (the paper writes $\mu_d$ for the kinetic coefficient; this book writes $\mu_k$ throughout) when $v_s < v_i$ *and*
 # Eq. 13 points $\hat c_t$ along $v_s - v_i$; multiplied together in Eq. 12 the two signs cancel,
 # so read literally the friction never changes direction. We implement the physical intent:
 # friction on the shaft opposes the slip of the shaft surface over the race surface.
@@ -125,7 +125,7 @@ display(Markdown("| δ [µm] | Eq. 5 [N] | Hertz line [N] | ratio | Eq. 5 dF/dδ
 # By then the Hertz half-width $b$ is a third of the shaft radius, so plain Hertz (which needs
 # $b \ll R$) is itself stretched: conforming contacts are why Liu et al.'s law exists. The
 # tangent stiffness of Eq. 5 is of order 1 GN/m at a few micrometres — this sets the
-# integrator's step during contact (DESIGN.md).
+# integrator's step during contact (see *Notes on the paper*, time scales).
 
 # %%
 # Claims checked: zero below the gap, continuous at it, delta^1.5 onset, softer than Hertz at small delta
@@ -147,11 +147,11 @@ assert ratio_1um < 0.5 and 0.75 <= ratio_10um < 1.0
 #
 # Eq. 9 switches between three states on the comparison of the surface speeds:
 #
-# $$\mu_r = \begin{cases} \mu_d, & v_s > v_i \;\text{(kinetic)}\\ \mu_s, & v_s = v_i \;\text{(static)}\\ -\mu_d, & v_s < v_i \;\text{(kinetic)}\end{cases}$$
+# $$\mu_r = \begin{cases} \mu_k, & v_s > v_i \;\text{(kinetic)}\\ \mu_s, & v_s = v_i \;\text{(static)}\\ -\mu_k, & v_s < v_i \;\text{(kinetic)}\end{cases}$$
 #
 # As written this is ill-posed for an integrator: the static state occupies a single value of
 # $v_\text{slip} = v_s - v_i$, which a time stepper never hits, and at $v_\text{slip} = 0$ the
-# force jumps by $2\mu_d F_n$. We use a **regularised Coulomb law** with a stick band
+# force jumps by $2\mu_k F_n$. We use a **regularised Coulomb law** with a stick band
 # $v_\text{reg}$ (`contact.friction_coefficient`):
 #
 # $$\mu(v) = \begin{cases} \mu_s\,\dfrac{v}{v_\text{reg}}, & |v| \le v_\text{reg} \quad\text{(static: the friction the rolling surfaces need, bounded by } \mu_s)\\[2mm]
@@ -174,7 +174,7 @@ ax1.plot(v, contact.friction_curve(v, muk, mus, vreg), color="k", label=f"regula
 for vr, ls in ((vreg / 4, ":"), (vreg * 2, "--")):
     ax1.plot(v, contact.friction_curve(v, muk, mus, vr), ls, lw=1, label=f"$v_{{reg}}$ = {vr:g} m/s")
 # the paper's three states
-ax1.hlines([muk, -muk], [1e-3, v[0]], [v[-1], -1e-3], colors="C3", lw=3, alpha=0.5, label=r"Eq. 9 kinetic $\pm\mu_d$")
+ax1.hlines([muk, -muk], [1e-3, v[0]], [v[-1], -1e-3], colors="C3", lw=3, alpha=0.5, label=r"Eq. 9 kinetic $\pm\mu_k$")
 ax1.plot([0], [mus], "o", color="C3", alpha=0.7, label=r"Eq. 9 static $\mu_s$ at $v_s = v_i$")
 ax1.axvspan(-vreg, vreg, color="C2", alpha=0.12, label="stick band")
 ax1.set(xlabel=r"$v_{slip} = v_s - v_i$ [m/s]", ylabel=r"$\mu$", title="friction law near zero slip")

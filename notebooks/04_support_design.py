@@ -62,7 +62,7 @@ display(Markdown("| design | t [mm] | Table 6 Ks [1e6 N/m] | Eq. 21 [1e6 N/m] | 
 
 # %%
 # Claims checked: three rows to the digits printed, two rows off, Eq. 42 two orders too stiff
-hand = np.array([2.952e6, 7.285e6, 14.57e6, 25.58e6, 39.71e6])          # by hand, NOTES.md
+hand = np.array([2.952e6, 7.285e6, 14.57e6, 25.58e6, 39.71e6])          # by hand from Eq. 21 and Table 5
 assert np.allclose(ks21, hand, rtol=5e-4)
 assert all(float(f"{ks21[i]:.3g}") == ks_paper[i] for i in range(3))
 dev = ks_paper / ks21 - 1

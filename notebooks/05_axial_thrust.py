@@ -274,7 +274,7 @@ assert 19000 < w_zero / RPM < 20500
 # $$M_r\ddot z_r = -F_{cz} + K_c\Delta + C\dot z,$$
 #
 # has the contact force twice: Eq. 33 says $F_{cz} = K_c\Delta$, so the first two terms cancel, and
-# the thrust, which drives the motion, is missing. We read it as a sign slip (NOTES.md) and use
+# the thrust, which drives the motion, is missing. We read it as a sign slip (*Notes on the paper*) and use
 #
 # $$M_r\ddot z = F_{ax}(\omega) - F_{cz},\qquad
 #   F_{cz} = \begin{cases} \max\{K_c(z-g) + C\dot z,\;0\} & z > g\\

@@ -18,7 +18,7 @@
 # * **differs**: further apart; the note of the row says why.
 #
 # The grade is a description, not a target: several of the paper's numbers contradict each other
-# (`shared/paper/NOTES.md`: the same peak force is quoted as 121 kN, 18.07 kN and 1.807e7 N), and none of
+# (*Notes on the paper*, `docs/paper_notes.md`: the same peak force is quoted as 121 kN, 18.07 kN and 1.807e7 N), and none of
 # our inputs is tuned to land on a printed value.
 
 # %%
@@ -38,7 +38,7 @@ FIG = ROOT / "figures"
 FIG.mkdir(exist_ok=True)
 SUMMARY = FIG / "reproduction_summary.json"
 
-# the ids DESIGN.md promises in the table
+# the ids the package promises in the table (python -m rotordrop reproduce)
 REQUIRED = (["Ks_design%d" % i for i in range(1, 6)] + ["Cs1", "Cs2", "Kb", "max_y_TDB1", "max_y_TDB2",
             "peak_Fc_TDB1", "peak_Fc_TDB2", "peak_Fc_TDB1_Cs1", "peak_Fc_TDB2_Cs1", "peak_Fc_TDB1_Cs2",
             "peak_Fc_TDB2_Cs2", "axial_Fc", "L10_Mrev", "life_min"])

@@ -18,7 +18,7 @@
 #
 # Everything here is `rotordrop.widgets`: `case_from_values` builds the `DropCase` (a custom ring is
 # added to a copy of the machine with `rotordrop.sweep.with_support`; the static friction keeps the
-# machine's ratio $\mu_s/\mu_d$), `explorer_figure` draws orbit, contact force and speeds, and drops are
+# machine's ratio $\mu_s/\mu_k$), `explorer_figure` draws orbit, contact force and speeds, and drops are
 # cached by content so a setting you return to is shown at once.
 #
 # In a static view (or when the book is executed headlessly) the sliders do nothing; the figure just

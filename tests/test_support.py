@@ -9,7 +9,7 @@ from rotordrop.params import load_machine, load_paper_results
 from rotordrop.summary import bearing as sum_bearing
 from rotordrop.summary import support as sum_support
 
-# Eq. 21 by hand: 4.8 * 197e9 * 0.026 * (t / 7.5 mm)^3 (NOTES.md values)
+# Eq. 21 by hand: 4.8 * 197e9 * 0.026 * (t / 7.5 mm)^3 (Table 5 values)
 HAND_KS = {0.37e-3: 2.952e6, 0.50e-3: 7.285e6, 0.63e-3: 14.57e6, 0.76e-3: 25.58e6, 0.88e-3: 39.71e6}
 
 
