@@ -154,8 +154,9 @@ for ax, tag in zip(axs, ("TDB1", "TDB2")):
     ax.axhline(gap * 1e3, color="0.5", lw=0.8, ls="--", label="TDB air gap")
     ax.axhline(2 * gap * 1e3, color="r", lw=0.8, ls="--", label="AMB air gap (2x, paper §2.1.1)")
     ax.set_xscale("log")
-    ax.set_xticks(ks / 1e6, [f"{k / 1e6:.3g}\n(t = {m.rings[f'Design_{i}'].thickness_m * 1e3:.2f} mm)"
-                             for i, k in enumerate(ks, start=1)], fontsize=8)
+    # one line per design, slanted: the 25.6 and 39.7 ticks are only 0.19 decades apart
+    ax.set_xticks(ks / 1e6, [f"{k / 1e6:.3g} (t = {m.rings[f'Design_{i}'].thickness_m * 1e3:.2f} mm)"
+                             for i, k in enumerate(ks, start=1)], fontsize=8, rotation=35, ha="right")
     ax.minorticks_off()
     ax.set_xlabel("ring stiffness Ks [1e6 N/m] (Eq. 21)")
     ax.set_title(plots.TDB_LABEL[0 if tag == "TDB1" else 1])
