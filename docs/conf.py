@@ -17,7 +17,11 @@ suppress_warnings = ["mystnb.unknown_mime_type"]
 
 html_theme = "sphinx_book_theme"
 html_title = "rotordrop: rotor drop onto touchdown bearings"
-html_static_path = ["_static"]
+# sphinx-build runs with -c docs on the staged sources: paths here are relative to docs/, so the
+# staged static folder (vendored JavaScript) is named in full
+from rotordrop.book_html import STAGE  # noqa: E402
+
+html_static_path = [str(STAGE / "_static")]
 html_theme_options = {
     "show_toc_level": 2,
     "use_download_button": False,

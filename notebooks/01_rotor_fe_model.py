@@ -459,3 +459,38 @@ assert np.allclose(basis.phi.T @ rotor.M @ basis.phi, np.eye(2 * basis.n_modes_p
 # impeller disk (`[rotor] sections_m`, `[[rotor.disks]]`), the shaft material (`[material]`),
 # $I_r$ read as transverse, the AMB stiffness and damping for the Campbell diagram, and the
 # modal damping ratio.
+
+# %% [markdown]
+# ## Exercises
+#
+# Try each before opening its solution (the folded cells below; they run with the tests).
+#
+# **1 (derive).** The rotor's mass is the sum over its elements of $\rho\,\tfrac{\pi}{4}(D_o^2 - D_i^2)\,L$
+# plus the impeller disk. Compute it from `machine.rotor.elements` by hand and compare with
+# `Rotor.mass_kg` and the paper's 32 kg.
+#
+# **2 (predict).** Multiply Young's modulus by 4 and keep the density. What happens to every
+# free-free natural frequency, and why exactly (Timoshenko elements included)?
+
+# %% tags=["hide-cell"]
+# Solution 1. Hollow cylinders plus the disk; the FE model's lumped mass properties must agree.
+from rotordrop.fe import Rotor as _Rotor
+from rotordrop.params import load_machine as _load
+_m = _load()
+by_hand = sum(_m.material.rho * np.pi / 4 * (do ** 2 - di ** 2) * L for L, do, di in _m.rotor.elements)
+by_hand += sum(d.mass_kg for d in _m.rotor.disks)
+print(f"by hand {by_hand:.3f} kg, Rotor.mass_kg {_Rotor.from_machine(_m).mass_kg:.3f} kg, paper 32 kg")
+assert abs(by_hand / _Rotor.from_machine(_m).mass_kg - 1) < 1e-9
+assert abs(by_hand / 32.0 - 1) < 0.02
+
+# %% tags=["hide-cell"]
+# Solution 2. K scales with E, and with the shear modulus G = E / (2 (1 + nu)), which also scales with E
+# (Poisson's ratio fixed), so K -> 4K while M and the disk inertias stay: K v = w^2 M v gives w -> 2w,
+# every mode, exactly; the shear parameter phi = 12 E I / (kappa G A L^2) does not change.
+import dataclasses as _dc
+_r1 = _Rotor.from_machine(_m)
+_r4 = _Rotor(_m.rotor.elements, _dc.replace(_m.material, E=4 * _m.material.E), disks=_r1.disks)
+w1, w4 = _r1.natural_frequencies(0.0), _r4.natural_frequencies(0.0)
+flex = w1 > 10.0                                  # the rigid-body modes sit at zero
+print("ratios of the first flexible frequencies:", np.round(w4[flex][:4] / w1[flex][:4], 6))
+assert np.allclose(w4[flex][:6] / w1[flex][:6], 2.0, rtol=1e-6)

@@ -228,3 +228,37 @@ display(Markdown("| ψ [deg] | $F_n$ [N] | $F_t$ [N] | $v_{slip}$ [m/s] | $F_{cx
 # race up in the same sense as the shaft, and the torque $-F_t R_s$ brakes the shaft — the
 # behaviour the paper describes in words ("the auxiliary bearing speed will increase up to the
 # shaft speed, whereas the shaft speed will decrease").
+
+# %% [markdown]
+# ## Exercises
+#
+# Try each before opening its solution (the folded cells below; they run with the tests).
+#
+# **1 (derive).** For a penetration much smaller than the gap, $\delta \ll c$, show that Eq. 5
+# becomes $F \approx \tfrac{\pi}{2} E L\,\delta^{3/2}/\sqrt{2c}$: a Hertz-like 3/2 power. How large is
+# the error at $\delta$ = 2 µm?
+#
+# **2 (predict).** With the book's $\mu_k$ = 0.1, $\mu_s$ = 0.15 and stick band $v_\text{reg}$, what is
+# the friction coefficient at a slip of $10\,v_\text{reg}$, and at $v_\text{reg}/2$?
+
+# %% tags=["hide-cell"]
+# Solution 1. sqrt(delta / (2 (c + delta))) = sqrt(delta / 2c) (1 + delta/c)^(-1/2) ~ sqrt(delta / 2c) (1 - delta / 2c):
+# the relative error of the 3/2-power form is about delta / 2c, 1 % at 2 um on a 100 um gap.
+from rotordrop import contact as _c
+from rotordrop.params import load_machine as _load
+_cp, _gap = _load().contact, _load().operation.air_gap_m
+d = 2e-6
+exact = _c.normal_force(d, _cp.E_Pa, _cp.contact_length_m, _gap)
+approx = 0.5 * np.pi * _cp.E_Pa * _cp.contact_length_m * d ** 1.5 / np.sqrt(2 * _gap)
+print(f"Eq. 5 {exact:.1f} N, 3/2-power form {approx:.1f} N, ratio {approx / exact:.4f}")
+assert abs(approx / exact - 1 - d / (2 * _gap)) < 1e-3
+
+# %% tags=["hide-cell"]
+# Solution 2. Above the band the law decays from mu_s to mu_k as exp(-(|v| - v_reg) / v_reg): at 10 v_reg that
+# is e^-9 = 1.2e-4 of the 0.05 difference, so mu = 0.100006. Inside the band it is linear: mu_s v / v_reg = 0.075.
+vr = _cp.slip_velocity_reg_m_s
+mu10 = _c.friction_coefficient(10 * vr, _cp.mu_kinetic, _cp.mu_static, vr)
+mu_half = _c.friction_coefficient(0.5 * vr, _cp.mu_kinetic, _cp.mu_static, vr)
+print(f"mu(10 v_reg) = {mu10:.6f}, mu(v_reg / 2) = {mu_half:.4f}")
+assert abs(mu10 - (_cp.mu_kinetic + (_cp.mu_static - _cp.mu_kinetic) * np.exp(-9))) < 1e-12
+assert abs(mu_half - 0.5 * _cp.mu_static) < 1e-12

@@ -246,3 +246,31 @@ assert abs(kb2 / kb - 2.0) < 1e-9                                       # K_b ~ 
 # slightly different conformity, or a static load of 146 N instead of 157 N would each give
 # exactly 1.32e8 — we do not tune any of them. In the drop simulation the ball set is used in
 # its nonlinear form (Eqs. 14, 19–20), so $K_b$ only serves as this consistency check.
+
+# %% [markdown]
+# ## Exercises
+#
+# Try each before opening its solution (the folded cells below; they run with the tests).
+#
+# **1 (predict).** Each ball follows $Q = k\,\delta^{3/2}$ (Eq. 14). With zero clearance, by how much
+# does the linearised stiffness $K_b$ grow when the static load is multiplied by 8? Check it.
+#
+# **2 (derive).** For two equal curvatures in both planes, $F(\rho) = 0$ (a circular contact), what
+# must Harris' $\delta^*$ be? Check `bearing.delta_star`.
+
+# %% tags=["hide-cell"]
+# Solution 1. Q ~ delta^1.5 for every ball and, with zero clearance, the loaded arc does not change with the
+# load, so the whole set obeys F ~ y^1.5: K = dF/dy ~ y^0.5 ~ F^(1/3). Eight times the load: 8^(1/3) = 2.
+from rotordrop import bearing as _b
+from rotordrop.params import load_machine as _load
+_bp = _load().bearing
+K1, K8 = _b.linearised_radial_stiffness(_bp, 157.0), _b.linearised_radial_stiffness(_bp, 8 * 157.0)
+print(f"K_b(157 N) = {K1:.4g} N/m, K_b(1256 N) = {K8:.4g} N/m, ratio {K8 / K1:.4f}")
+assert _bp.radial_clearance_m == 0.0 and abs(K8 / K1 - 2.0) < 1e-3
+
+# %% tags=["hide-cell"]
+# Solution 2. F(rho) = 0 is a circle of contact (ellipticity 1): Hertz's point contact between spheres, for which
+# delta* = 1 by construction (delta* is the deformation relative to the circular case).
+ds0 = _b.delta_star(0.0)
+print(f"delta*(0) = {ds0:.6f}")
+assert abs(ds0 - 1.0) < 1e-6

@@ -166,3 +166,32 @@ rows = support_rows.rows(m)
 display(Markdown("| id | paper | ours | note |\n|---|---|---|---|\n" + "\n".join(
     f"| {r['id']} | {r['paper']:.4g} | {r['ours']:.4g} | {r['note']} |" for r in rows)))
 assert [r["id"] for r in rows] == [f"Ks_design{i}" for i in range(1, 6)] + ["Cs1", "Cs2"]
+
+# %% [markdown]
+# ## Exercises
+#
+# Try each before opening its solution (the folded cells below; they run with the tests).
+#
+# **1 (predict).** Eq. 21 has $K_s \propto (t/p)^3$. A ring 10 % thicker: how much stiffer? And
+# under Eq. 42 as printed (no cube)?
+#
+# **2 (change and explain).** Eq. 22 gives $C_s = 2\zeta\sqrt{K_s m}$. Which damping does
+# $\zeta$ = 0.004 give on the 0.76 mm ring? And if the ring were 4 times stiffer at $\zeta$ = 0.002?
+
+# %% tags=["hide-cell"]
+# Solution 1. 1.1^3 = 1.331 under Eq. 21 (33 % stiffer); 1.1 under Eq. 42 as printed.
+from rotordrop import support as _s
+k = _s.tolerance_ring_stiffness(197e9, 0.026, 0.76e-3, 7.5e-3)
+k11 = _s.tolerance_ring_stiffness(197e9, 0.026, 1.1 * 0.76e-3, 7.5e-3)
+k42 = _s.tolerance_ring_stiffness_eq42(197e9, 0.026, 1.1 * 0.76e-3, 7.5e-3) / _s.tolerance_ring_stiffness_eq42(197e9, 0.026, 0.76e-3, 7.5e-3)
+print(f"Eq. 21: x{k11 / k:.4f}; Eq. 42 as printed: x{k42:.4f}")
+assert abs(k11 / k - 1.331) < 1e-9 and abs(k42 - 1.1) < 1e-9
+
+# %% tags=["hide-cell"]
+# Solution 2. C_s is linear in zeta and goes as sqrt(K_s): zeta = 0.004 doubles C_s2 = 18.72 to 37.4 N s/m;
+# 4 x K_s at zeta = 0.002 also doubles it (sqrt 4 = 2). Same damping force, very different ring.
+c2 = _s.support_damping(0.002, 2.52e7, 0.87)
+c4 = _s.support_damping(0.004, 2.52e7, 0.87)
+cK = _s.support_damping(0.002, 4 * 2.52e7, 0.87)
+print(f"C_s2 = {c2:.2f}, zeta 0.004: {c4:.2f}, 4 K_s: {cK:.2f} N s/m")
+assert abs(c2 - 18.72) < 0.02 and abs(c4 / c2 - 2) < 1e-12 and abs(cK / c2 - 2) < 1e-12

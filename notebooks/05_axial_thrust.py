@@ -413,3 +413,32 @@ assert 1.1 < F_steady / paper["axial_Fc"]["value"] < 1.4
 # The paper's Figs. 13–14 themselves are not available to us as data, and it does not mention the
 # first impact: our 16 kN spike lasts about 0.2 ms and depends on the assumed face damping and on
 # the release at the centre of the axial play.
+
+# %% [markdown]
+# ## Exercises
+#
+# Try each before opening its solution (the folded cells below; they run with the tests).
+#
+# **1 (derive).** A constant thrust $F$ pushes the rotor across an axial gap $g$ onto a face of
+# stiffness $K_c$, from rest. Show by energy that the first peak contact force is
+# $F + \sqrt{F^2 + 2K_cFg}$, and that with no gap it is twice the static force.
+#
+# **2 (predict).** With $F$ = 200 N (the paper's axial force) and $K_c$ = 1e9 N/m, how large may
+# the gap be before the first impact exceeds five times the static force?
+
+# %% tags=["hide-cell"]
+# Solution 1. Work of the thrust over gap + compression d equals the spring energy: F (g + d) = K_c d^2 / 2.
+# The positive root gives K_c d = F + sqrt(F^2 + 2 K_c F g); for g = 0 it is 2F, the classic suddenly-applied load.
+from rotordrop.thrust import first_impact_peak_force as _peak
+F, kc = 200.0, 1e9
+for g in (0.0, 1e-6, 1e-5):
+    d = np.roots([kc / 2, -F, -F * g]).max()     # K_c d^2 / 2 - F d - F g = 0, solved numerically
+    assert abs(_peak(F, g, kc) - kc * d) < 1e-6 * kc * d
+assert _peak(F, 0.0, kc) == 2 * F
+print("energy balance and closed form agree; no gap: 2F =", _peak(F, 0.0, kc), "N")
+
+# %% tags=["hide-cell"]
+# Solution 2. F + sqrt(F^2 + 2 K_c F g) = 5F  ->  F^2 + 2 K_c F g = 16 F^2  ->  g = 15 F / (2 K_c) = 1.5 um.
+g5 = 15 * F / (2 * kc)
+print(f"gap for a 5x impact: {g5 * 1e6:.2f} um")
+assert abs(_peak(F, g5, kc) - 5 * F) < 1e-9

@@ -305,3 +305,33 @@ inside = [s for s, v in travel.items() if v < 2 * gap]
 display(Markdown(f"Inside the AMB gap here: {', '.join(inside)} "
                  f"(Ks ≥ {resolve_support(m, inside[0]).stiffness_N_m:.3g} N/m).\n\n" + "| design | max radial travel [mm] | inside the AMB gap (0.2 mm)? |\n|---|---|---|\n" + "\n".join(
     f"| {s} | {v * 1e3:.3f} | {'yes' if v < 2 * gap else 'no'} |" for s, v in travel.items())))
+
+# %% [markdown]
+# ## Exercises
+#
+# Try each before opening its solution (the folded cells below; they run with the tests).
+#
+# **1 (derive).** The tolerance ring sits in series with the ball set. Derive the effective
+# radial stiffness $1/K = 1/K_b + 1/K_s$ for $K_b$ = 1.32e8 and the 0.76 mm ring (2.52e7 N/m), and the
+# extra static sag it adds under half the rotor's weight.
+#
+# **2 (predict).** Will a softer ring lower or raise the first impact force, and by roughly what
+# factor from Design_4 (25.6e6 N/m) to Design_1 (2.95e6 N/m), if the series spring alone decided?
+
+# %% tags=["hide-cell"]
+# Solution 1. Same force through both springs, deflections add: 1/K = 1/K_b + 1/K_s = 2.12e7 N/m, dominated by
+# the ring; the extra sag W/K_s is 6 um, small against the 100 um gap.
+Kb, Ks = 1.32e8, 2.52e7
+K = 1 / (1 / Kb + 1 / Ks)
+W = 0.5 * 32.0 * 9.80665
+print(f"series stiffness {K:.3g} N/m; extra static sag {W / Ks * 1e6:.1f} um")
+assert abs(K - 2.116e7) < 1e4 and 5e-6 < W / Ks < 7e-6
+
+# %% tags=["hide-cell"]
+# Solution 2. A softer spring stores the same fall energy at a lower force, F ~ sqrt(K) for a linear impact:
+# with the series stiffnesses, sqrt(K(D1)/K(D4)) ~ 0.36. The simulated drops of this chapter show the trend;
+# the unbalance and the rotor's own flexibility keep it from being that clean.
+K4 = 1 / (1 / Kb + 1 / 25.58e6)
+K1 = 1 / (1 / Kb + 1 / 2.952e6)
+print(f"predicted first-impact ratio Design_1 / Design_4: {np.sqrt(K1 / K4):.2f}")
+assert 0.3 < np.sqrt(K1 / K4) < 0.4

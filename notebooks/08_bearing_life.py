@@ -390,3 +390,28 @@ display(Markdown(f"L10 = {rows['L10_Mrev']['ours']:.4g} Mrev = {rows['life_min']
 assert ld["Fr"] == max(pk["peak_Fc_TDB1_N"], pk["peak_Fc_TDB2_N"])
 assert abs(rows["L10_Mrev"]["ours"] - L_ref) < 1e-9 * L_ref          # X = 1, Y = 0 at this peak
 assert abs(rows["life_min"]["ours"] - L.life_minutes(L_ref, rpm)) < 1e-9 * rows["life_min"]["ours"]
+
+# %% [markdown]
+# ## Exercises
+#
+# Try each before opening its solution (the folded cells below; they run with the tests).
+#
+# **1 (derive).** For ball bearings $L_{10} = (C/P)^3$ million revolutions (Eq. 40). Check the
+# paper's arithmetic: how many minutes at 18 000 rpm are 0.07196 million revolutions?
+#
+# **2 (predict).** A load 26 % higher: by how much does the life fall? Which load ratio halves it?
+
+# %% tags=["hide-cell"]
+# Solution 1. 0.07196e6 rev / 18000 rev/min = 4.0 min; the paper prints 3.9 min.
+from rotordrop import life as _life
+minutes = _life.life_minutes(0.07196, 18000.0)
+print(f"{minutes:.3f} min")
+assert abs(minutes - 0.07196e6 / 18000) < 1e-12 and round(minutes, 1) == 4.0
+
+# %% tags=["hide-cell"]
+# Solution 2. Cubic law: 1.26^3 = 2.0, the life halves; the ratio that halves it is 2^(1/3) = 1.26.
+r = _life.rating_life_Mrev(10e3, 1.26 * 1e3) / _life.rating_life_Mrev(10e3, 1e3)
+print(f"life ratio for +26 % load: {r:.3f}; load ratio for half the life: {2 ** (1 / 3):.4f}")
+assert abs(r - 1 / 1.26 ** 3) < 1e-12 and abs(r - 0.5) < 1e-3
+# load_ratio_for_life inverts Eq. 40: C/P = L^(1/3); half the life needs C/P smaller by 2^(1/3)
+assert abs(_life.load_ratio_for_life(8.0) / _life.load_ratio_for_life(4.0) - 2 ** (1 / 3)) < 1e-12

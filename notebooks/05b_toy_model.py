@@ -1,0 +1,198 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+# ---
+
+# %% [markdown]
+# # 05b · A toy model of the drop, before the engine
+#
+# Chapter 06 runs the full drop: a flexible rotor in modes, two ball sets of 27 balls, friction,
+# inner races that spin up, a numba-compiled adaptive integrator. Before all that, here is the
+# whole idea in a page of plain scipy. Take the rotor as **rigid** (mass $m$ = 32 kg, transverse
+# inertia $I_t$ about its centre of mass at $z_G$) and let it fall from rest, released by the
+# magnetic bearings, onto two touchdown bearings at $z_1$ and $z_2$. It moves only vertically:
+# the centre of mass by $y$ and the pitch by $\theta$, so journal $k$ sits at
+# $y_k = y + (z_k - z_G)\,\theta$. Journal $k$ touches when its penetration
+# $\delta_k = -y_k - c$ becomes positive ($c$ = 0.1 mm gap), and then the race pushes back with
+# the force of **Eq. 5**,
+#
+# $$F_k = \frac{\pi}{2}\,\delta_k E L \sqrt{\frac{\delta_k}{2(c + \delta_k)}},$$
+#
+# carried by the ball set, which we take as a linear spring $K_b$ = 1.32e8 N/m (Table 3) in
+# series. Newton for the two degrees of freedom:
+#
+# $$m\ddot y = -mg + F_1 + F_2, \qquad I_t\ddot\theta = (z_1 - z_G)F_1 + (z_2 - z_G)F_2 .$$
+#
+# No unbalance, no friction, no flexibility, no spinning race: what is left is a falling body on
+# two stiff, nonlinear springs. The cell below is the entire model.
+
+# %%
+import matplotlib.pyplot as plt
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from rotordrop.fe import Rotor
+from rotordrop.params import load_machine
+
+machine = load_machine()
+rotor = Rotor.from_machine(machine)
+m, I_t, z_G = rotor.mass_kg, rotor.transverse_inertia_kg_m2, rotor.center_of_mass_m
+z_tdb = rotor.node_z_m[list(machine.rotor.tdb_nodes)]          # paper nodes 13 and 70
+c = machine.bearing.inner_race_radius_m - machine.rotor.shaft_radius_at_tdb_m   # 0.1 mm gap
+E, L = machine.contact.E_Pa, machine.contact.contact_length_m
+K_b, g = 1.32e8, 9.81                                           # Table 3 ball-set stiffness
+
+
+def eq5(delta):
+    """Eq. 5: contact force [N] at penetration delta [m] (0 while the gap is open)."""
+    d = np.maximum(delta, 0.0)
+    return 0.5 * np.pi * d * E * L * np.sqrt(d / (2 * (c + d)))
+
+
+# contact and ball set in series carry the same force F: tabulate the total approach
+# delta(F) + F/K_b once, and read the force back by interpolation (it is monotonic)
+F_tab = np.linspace(0.0, 2e4, 4001)
+d_tab = np.interp(F_tab, eq5(np.linspace(0, 5e-5, 20001)), np.linspace(0, 5e-5, 20001)) + F_tab / K_b
+
+
+def forces(y, theta, series=True):
+    approach = -(y + (z_tdb - z_G) * theta) - c                 # both journals, > 0 in contact
+    if not series:
+        return eq5(approach)
+    return np.where(approach > 0, np.interp(approach, d_tab, F_tab), 0.0)
+
+
+def rhs(t, s, series=True):
+    y, theta, vy, vtheta = s
+    F = forces(y, theta, series)
+    return [vy, vtheta, -g + F.sum() / m, ((z_tdb - z_G) * F).sum() / I_t]
+
+
+def toy_drop(t_end_s=0.012, series=True):
+    sol = solve_ivp(rhs, (0.0, t_end_s), [0, 0, 0, 0], args=(series,), method="LSODA",
+                    max_step=2e-6, rtol=1e-8, atol=1e-12, dense_output=True)
+    t = np.linspace(0.0, t_end_s, 24001)
+    y, theta = sol.sol(t)[:2]
+    return t, np.array([forces(yi, th, series) for yi, th in zip(y, theta)])
+
+
+t_toy, F_toy = toy_drop()
+t_stiff, F_stiff = toy_drop(series=False)
+
+
+# %% [markdown]
+# ## The engine's first impact beside it
+#
+# The same 12 ms through `rotordrop.drop.simulate`, first as the engine runs it by default
+# (flexible rotor, unbalance, friction, spinning races, the ball-by-ball bearing), then with
+# unbalance and friction switched off, which is the toy's physics on a flexible rotor.
+
+# %%
+from rotordrop.drop import DropCase, simulate  # noqa: E402
+
+full = simulate(DropCase(t_end_s=0.012))
+bare = simulate(DropCase(t_end_s=0.012, eccentricity_m=0.0, mu_kinetic=0.0, mu_static=0.0))
+
+
+def first_peak(t, F):
+    """(peak [N], time of the peak [s]) of the first contact interval of one force history."""
+    i0 = int(np.argmax(F > 0))
+    i1 = i0 + int(np.argmax(F[i0:] == 0.0)) if np.any(F[i0:] == 0.0) else len(F)
+    k = i0 + int(np.argmax(F[i0:i1]))
+    return float(F[k]), float(t[k])
+
+
+rows = {"toy: Eq. 5 alone (rigid race)": (t_stiff, F_stiff),
+        "toy: Eq. 5 + ball set in series": (t_toy, F_toy),
+        "engine, no unbalance, no friction": (bare.t, bare.contact_force_N),
+        "engine, reference case": (full.t, full.contact_force_N)}
+peaks = {name: [first_peak(t, F[:, k]) for k in range(2)] for name, (t, F) in rows.items()}
+
+fig, axs = plt.subplots(1, 2, figsize=(12, 4), sharey=True)
+for k, ax in enumerate(axs):
+    for name, (t, F) in rows.items():
+        ax.plot(t * 1e3, F[:, k], lw=1, label=name)
+    ax.set(title=f"TDB{k + 1} ({'front' if k == 0 else 'rear'})", xlabel="t [ms]", xlim=(4, 7))
+axs[0].set_ylabel("contact force [N]")
+axs[0].legend(fontsize=8)
+fig.tight_layout()
+
+from IPython.display import Markdown, display  # noqa: E402
+
+display(Markdown("| model | first peak TDB1 [N] | at [ms] | first peak TDB2 [N] | at [ms] |\n|---|---|---|---|---|\n"
+                 + "\n".join(f"| {n} | {p[0][0]:.0f} | {p[0][1] * 1e3:.3f} | {p[1][0]:.0f} | {p[1][1] * 1e3:.3f} |"
+                             for n, p in peaks.items())))
+
+# %% [markdown]
+# What the table says:
+#
+# * **The soft spring sets the force.** The Eq. 5 contact alone is several times stiffer than the
+#   ball set behind it; with the ball set in series the first peak drops by a large factor. An
+#   impact stores the same energy in whatever springs are in its path, so the compliant one
+#   decides how large the force gets.
+# * **The toy gets the first impact right to within the effects it leaves out.** With the ball set
+#   in series it lands close to the engine with unbalance and friction off; what remains is the
+#   rotor's flexibility (the journals are not on a rigid body, so part of the energy goes into
+#   bending) and the ball-by-ball bearing instead of a linear $K_b$.
+# * **Kilonewtons, not the paper's 18-121 kN.** Even the stiffest toy spring gives a few kN for a
+#   0.1 mm fall: the fall releases $mgc \approx$ 31 mJ, and no spring law turns that into 100 kN
+#   over micrometres. Chapter 06 makes this argument in full.
+
+# %%
+toy_vs_bare = [peaks["toy: Eq. 5 + ball set in series"][k][0] / peaks["engine, no unbalance, no friction"][k][0]
+               for k in range(2)]
+stiff_vs_series = [peaks["toy: Eq. 5 alone (rigid race)"][k][0] / peaks["toy: Eq. 5 + ball set in series"][k][0]
+                   for k in range(2)]
+print("toy / engine (no unbalance, no friction):", np.round(toy_vs_bare, 3))
+print("Eq. 5 alone / in series with the ball set:", np.round(stiff_vs_series, 2))
+assert all(0.7 < q < 1.4 for q in toy_vs_bare), toy_vs_bare
+assert all(q > 1.5 for q in stiff_vs_series), stiff_vs_series
+# the free fall to first touch: sqrt(2c/g) for the centre of mass, same for both journals at theta = 0
+t_touch = np.sqrt(2 * c / g)
+assert all(abs(t_toy[np.argmax(F_toy[:, k] > 0)] - t_touch) < 2e-5 for k in range(2))
+assert max(p[k][0] for p in peaks.values() for k in range(2)) < 2e4     # kN, never the paper's 121 kN
+
+# %% [markdown]
+# ## Exercises
+#
+# **1 (derive).** Before the journals touch, the toy is in free fall. Derive the touchdown time
+# $t_c = \sqrt{2c/g}$ and the impact speed $v_c = \sqrt{2gc}$, and check them against the run.
+#
+# **2 (predict).** A linear spring $k$ hit by a mass $m_b$ at speed $v$ peaks at
+# $F = v\sqrt{k\,m_b}$ (gravity neglected). With $m_b$ = half the rotor and $k = K_b$, what force
+# do you predict? Is it above or below the toy's series peak, and why?
+#
+# **3 (change and explain).** Double the gap $c$. By how much should the first peak grow if the
+# spring were linear? Run the toy and explain the difference.
+
+# %% tags=["hide-cell"]
+# Solution 1. With F = 0, y'' = -g from rest: y = -g t^2 / 2 reaches -c at t_c = sqrt(2c/g),
+# with speed g t_c = sqrt(2 g c). For c = 0.1 mm: 4.5 ms and 44 mm/s.
+t_c, v_c = np.sqrt(2 * c / g), np.sqrt(2 * g * c)
+print(f"t_c = {t_c * 1e3:.3f} ms, v_c = {v_c * 1e3:.1f} mm/s")
+assert abs(t_c - 4.515e-3) < 1e-5 and abs(v_c - 0.0443) < 1e-4
+
+# %% tags=["hide-cell"]
+# Solution 2. Energy: m_b v^2 / 2 = F^2 / (2k)  ->  F = v sqrt(k m_b). The prediction lies below the
+# toy's peak: gravity keeps pushing during the compression (m_b g x adds to the kinetic energy) and
+# the Eq. 5 contact adds a little compliance, which lowers it; the first effect wins here.
+F_pred = v_c * np.sqrt(K_b * m / 2)
+print(f"linear-spring prediction {F_pred:.0f} N; toy series peaks {[round(p[0]) for p in peaks['toy: Eq. 5 + ball set in series']]} N")
+assert 0.5 < F_pred / max(p[0] for p in peaks["toy: Eq. 5 + ball set in series"]) < 1.2
+
+# %% tags=["hide-cell"]
+# Solution 3. Linear spring: F ~ v ~ sqrt(c), so doubling c gives sqrt(2) = 1.41x. The toy's spring
+# is softer than linear at small loads (Eq. 5 rises like delta^1.5), so the ratio is close to, not
+# exactly, 1.41; gravity's work during the compression also grows less than the fall energy.
+c_ref = c
+c = 2 * c_ref
+F_d_tab = d_tab                                            # the series table depends on c through Eq. 5
+d_tab = np.interp(F_tab, eq5(np.linspace(0, 5e-5, 20001)), np.linspace(0, 5e-5, 20001)) + F_tab / K_b
+_, F_2c = toy_drop(t_end_s=0.012)
+c, d_tab = c_ref, F_d_tab
+ratio = max(F_2c[:, 0]) / peaks["toy: Eq. 5 + ball set in series"][0][0]
+print(f"first peak ratio for twice the gap: {ratio:.2f} (linear spring: {np.sqrt(2):.2f})")
+assert 1.25 < ratio < 1.5
