@@ -853,3 +853,37 @@ assert ref.rotor_speed_rad_s[-1] < omega0 and ref.rotor_speed_rad_s[-1] > 0.99 *
 total_wall = wall_ref + w_rig + w_flx + w_ph + sum(w for _, w in tol_runs.values()) + \
     sum(w for _, w in mode_runs.values()) + sum(w for _, w in vreg_runs.values())
 print(f"simulation wall time in this notebook: {total_wall:.1f} s")
+
+# %% [markdown]
+# ## Exercises
+#
+# Try each before opening its solution (the folded cells below; they run with the tests).
+#
+# **1 (derive).** Per bearing, the journal's share of the weight $m_b g$ falls across the gap $c$.
+# Model the contact and ball set in series as one linear spring $K_b$ and derive the first peak
+# force including the work of gravity during the compression:
+# $F = m_b g\,\bigl(1 + \sqrt{1 + 2K_b c/(m_b g)}\bigr)$. Evaluate it for half the rotor.
+#
+# **2 (predict).** The unbalance force $m e \Omega^2$ is 142 N at 18 000 rpm. What is it at 9000 rpm,
+# and is it ever comparable with the impact forces of this chapter?
+
+# %% tags=["hide-cell"]
+# Solution 1. Same energy balance as the axial impact of chapter 05 with F = m_b g and g = c:
+# m_b g (c + d) = K_b d^2 / 2. Half the rotor on the Table 3 stiffness gives ~1.2 kN, the order of the
+# simulated first impacts; the paper's 18-121 kN would need gaps of metres.
+from rotordrop.params import load_machine as _load
+from rotordrop.thrust import first_impact_peak_force as _peak
+_m = _load()
+W = 0.5 * _m.rotor.mass_kg * 9.80665
+F1 = W * (1 + np.sqrt(1 + 2 * 1.32e8 * _m.operation.air_gap_m / W))
+print(f"linear-spring first impact for half the rotor: {F1:.0f} N")
+assert abs(F1 - _peak(W, _m.operation.air_gap_m, 1.32e8)) < 1e-9 * F1
+assert 500 < F1 < 3000
+
+# %% tags=["hide-cell"]
+# Solution 2. Omega^2 scaling: a quarter, 36 N at 9000 rpm, against kilonewton impacts and a 314 N weight:
+# the unbalance steers where the journal lands, not how hard.
+Fu = _m.rotor.mass_kg * _m.operation.eccentricity_m * (18000 * 2 * np.pi / 60) ** 2
+Fu_half = _m.rotor.mass_kg * _m.operation.eccentricity_m * (9000 * 2 * np.pi / 60) ** 2
+print(f"unbalance force {Fu:.0f} N at 18000 rpm, {Fu_half:.1f} N at 9000 rpm")
+assert abs(Fu - 142) < 1 and abs(Fu_half / Fu - 0.25) < 1e-12
