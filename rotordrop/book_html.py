@@ -72,7 +72,8 @@ def build(out=None, strict: bool = True, progress=print) -> dict:
 
     ``strict`` turns every Sphinx warning into an error (what CI runs).
     """
-    from sphinx.cmd.build import build_main
+    import subprocess
+    import sys
 
     from . import book_assets
     t0 = time.perf_counter()
@@ -85,7 +86,9 @@ def build(out=None, strict: bool = True, progress=print) -> dict:
     argv = ["-b", "html", "-c", str(DOCS), "-d", str(doctrees), "-q", str(src), str(out)]
     if strict:
         argv[:0] = ["-W", "--keep-going"]
-    status = build_main(argv)
+    # in a child process: sphinx-external-toc scans the interpreter's live objects for Sphinx's
+    # collector and trips over dead weak references left by whatever ran before (the test suite)
+    status = subprocess.run([sys.executable, "-m", "sphinx", *argv]).returncode
     if status != 0:
         raise RuntimeError(f"book: sphinx-build failed with status {status} (warnings are errors); "
                            "see the messages above")
