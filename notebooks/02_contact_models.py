@@ -35,7 +35,7 @@
 # expression with the signed values $F_n \to -F_n$ (Eq. 7: the normal force pushes the shaft back
 # towards the race centre) and $F_t \to -F_t$ (friction opposes the slip).
 #
-# **A sign the paper counts twice.** Eq. 9 gives $\mu_r = -\mu_d$ when $v_s < v_i$ *and*
+# **A sign the paper counts twice.** Eq. 9 gives $\mu_r = -\mu_k$ (the paper writes $\mu_d$ for the kinetic coefficient; this book writes $\mu_k$ throughout) when $v_s < v_i$ *and*
 # Eq. 13 points $\hat c_t$ along $v_s - v_i$; multiplied together in Eq. 12 the two signs cancel,
 # so read literally the friction never changes direction. We implement the physical intent:
 # friction on the shaft opposes the slip of the shaft surface over the race surface.
@@ -125,7 +125,7 @@ display(Markdown("| δ [µm] | Eq. 5 [N] | Hertz line [N] | ratio | Eq. 5 dF/dδ
 # By then the Hertz half-width $b$ is a third of the shaft radius, so plain Hertz (which needs
 # $b \ll R$) is itself stretched: conforming contacts are why Liu et al.'s law exists. The
 # tangent stiffness of Eq. 5 is of order 1 GN/m at a few micrometres — this sets the
-# integrator's step during contact (DESIGN.md).
+# integrator's step during contact (see *Notes on the paper*, time scales).
 
 # %%
 # Claims checked: zero below the gap, continuous at it, delta^1.5 onset, softer than Hertz at small delta
@@ -147,11 +147,11 @@ assert ratio_1um < 0.5 and 0.75 <= ratio_10um < 1.0
 #
 # Eq. 9 switches between three states on the comparison of the surface speeds:
 #
-# $$\mu_r = \begin{cases} \mu_d, & v_s > v_i \;\text{(kinetic)}\\ \mu_s, & v_s = v_i \;\text{(static)}\\ -\mu_d, & v_s < v_i \;\text{(kinetic)}\end{cases}$$
+# $$\mu_r = \begin{cases} \mu_k, & v_s > v_i \;\text{(kinetic)}\\ \mu_s, & v_s = v_i \;\text{(static)}\\ -\mu_k, & v_s < v_i \;\text{(kinetic)}\end{cases}$$
 #
 # As written this is ill-posed for an integrator: the static state occupies a single value of
 # $v_\text{slip} = v_s - v_i$, which a time stepper never hits, and at $v_\text{slip} = 0$ the
-# force jumps by $2\mu_d F_n$. We use a **regularised Coulomb law** with a stick band
+# force jumps by $2\mu_k F_n$. We use a **regularised Coulomb law** with a stick band
 # $v_\text{reg}$ (`contact.friction_coefficient`):
 #
 # $$\mu(v) = \begin{cases} \mu_s\,\dfrac{v}{v_\text{reg}}, & |v| \le v_\text{reg} \quad\text{(static: the friction the rolling surfaces need, bounded by } \mu_s)\\[2mm]
@@ -174,7 +174,7 @@ ax1.plot(v, contact.friction_curve(v, muk, mus, vreg), color="k", label=f"regula
 for vr, ls in ((vreg / 4, ":"), (vreg * 2, "--")):
     ax1.plot(v, contact.friction_curve(v, muk, mus, vr), ls, lw=1, label=f"$v_{{reg}}$ = {vr:g} m/s")
 # the paper's three states
-ax1.hlines([muk, -muk], [1e-3, v[0]], [v[-1], -1e-3], colors="C3", lw=3, alpha=0.5, label=r"Eq. 9 kinetic $\pm\mu_d$")
+ax1.hlines([muk, -muk], [1e-3, v[0]], [v[-1], -1e-3], colors="C3", lw=3, alpha=0.5, label=r"Eq. 9 kinetic $\pm\mu_k$")
 ax1.plot([0], [mus], "o", color="C3", alpha=0.7, label=r"Eq. 9 static $\mu_s$ at $v_s = v_i$")
 ax1.axvspan(-vreg, vreg, color="C2", alpha=0.12, label="stick band")
 ax1.set(xlabel=r"$v_{slip} = v_s - v_i$ [m/s]", ylabel=r"$\mu$", title="friction law near zero slip")
@@ -228,3 +228,37 @@ display(Markdown("| ψ [deg] | $F_n$ [N] | $F_t$ [N] | $v_{slip}$ [m/s] | $F_{cx
 # race up in the same sense as the shaft, and the torque $-F_t R_s$ brakes the shaft — the
 # behaviour the paper describes in words ("the auxiliary bearing speed will increase up to the
 # shaft speed, whereas the shaft speed will decrease").
+
+# %% [markdown]
+# ## Exercises
+#
+# Try each before opening its solution (the folded cells below; they run with the tests).
+#
+# **1 (derive).** For a penetration much smaller than the gap, $\delta \ll c$, show that Eq. 5
+# becomes $F \approx \tfrac{\pi}{2} E L\,\delta^{3/2}/\sqrt{2c}$: a Hertz-like 3/2 power. How large is
+# the error at $\delta$ = 2 µm?
+#
+# **2 (predict).** With the book's $\mu_k$ = 0.1, $\mu_s$ = 0.15 and stick band $v_\text{reg}$, what is
+# the friction coefficient at a slip of $10\,v_\text{reg}$, and at $v_\text{reg}/2$?
+
+# %% tags=["hide-cell"]
+# Solution 1. sqrt(delta / (2 (c + delta))) = sqrt(delta / 2c) (1 + delta/c)^(-1/2) ~ sqrt(delta / 2c) (1 - delta / 2c):
+# the relative error of the 3/2-power form is about delta / 2c, 1 % at 2 um on a 100 um gap.
+from rotordrop import contact as _c
+from rotordrop.params import load_machine as _load
+_cp, _gap = _load().contact, _load().operation.air_gap_m
+d = 2e-6
+exact = _c.normal_force(d, _cp.E_Pa, _cp.contact_length_m, _gap)
+approx = 0.5 * np.pi * _cp.E_Pa * _cp.contact_length_m * d ** 1.5 / np.sqrt(2 * _gap)
+print(f"Eq. 5 {exact:.1f} N, 3/2-power form {approx:.1f} N, ratio {approx / exact:.4f}")
+assert abs(approx / exact - 1 - d / (2 * _gap)) < 1e-3
+
+# %% tags=["hide-cell"]
+# Solution 2. Above the band the law decays from mu_s to mu_k as exp(-(|v| - v_reg) / v_reg): at 10 v_reg that
+# is e^-9 = 1.2e-4 of the 0.05 difference, so mu = 0.100006. Inside the band it is linear: mu_s v / v_reg = 0.075.
+vr = _cp.slip_velocity_reg_m_s
+mu10 = _c.friction_coefficient(10 * vr, _cp.mu_kinetic, _cp.mu_static, vr)
+mu_half = _c.friction_coefficient(0.5 * vr, _cp.mu_kinetic, _cp.mu_static, vr)
+print(f"mu(10 v_reg) = {mu10:.6f}, mu(v_reg / 2) = {mu_half:.4f}")
+assert abs(mu10 - (_cp.mu_kinetic + (_cp.mu_static - _cp.mu_kinetic) * np.exp(-9))) < 1e-12
+assert abs(mu_half - 0.5 * _cp.mu_static) < 1e-12
