@@ -57,7 +57,7 @@ from .params import _read_toml
 from .validation import check_int, check_keys
 
 __all__ = ["grid", "load_grid", "run_sweep", "SweepReport", "load_summary", "write_csv",
-           "default_workers", "local_executor", "warm_up", "varied_fields", "connect", "format_table", "with_support"]
+           "default_workers", "diagnostic_columns", "local_executor", "warm_up", "varied_fields", "connect", "format_table", "with_support"]
 
 CASE_FIELDS = tuple(f.name for f in dataclasses.fields(DropCase) if f.name != "machine")
 
@@ -221,10 +221,41 @@ def _compute(case, key):
         return result_row(case, key, error=f"{type(exc).__name__}: {exc}",
                           wall_s=time.perf_counter() - t0), None
     wall = time.perf_counter() - t0
+    row = result_row(case, key, result, wall_s=wall)
+    row.update(diagnostic_columns(result, case.machine))
     with tempfile.TemporaryDirectory() as tmp:
         p = result.save(Path(tmp) / "r.npz")
         data = p.read_bytes()
-    return result_row(case, key, result, wall_s=wall), data
+    return row, data
+
+
+def diagnostic_columns(result, machine) -> dict:
+    """Columns a finished drop adds to its sweep row: ``drop.diagnostics.summary_row`` (labels,
+    first-impact peaks, whirl ratios, ``stopped``; its ``t_end_s``, the time reached, renamed
+    ``t_reached_s`` so the case's own field stays), ``n_overload_events`` (ISO 76 static ball
+    overloads in ``result.events``) and ``miner_damage_TDB1/2`` (``life.drop_damage_from_result``).
+
+    >>> from rotordrop.drop.diagnostics import synthetic_result
+    >>> from rotordrop.params import load_machine
+    >>> import numpy as np
+    >>> t = np.linspace(0.0, 0.1, 1001)
+    >>> rest = np.column_stack([np.zeros(t.size), np.full(t.size, -1e-4)])
+    >>> c = diagnostic_columns(synthetic_result(t, rest, 150.0, 1885.0), load_machine())
+    >>> c["label_TDB1"], c["t_reached_s"], c["n_overload_events"], c["miner_damage_TDB1"] >= 0.0
+    ('rolling', 0.1, 0, True)
+    """
+    from .drop.diagnostics import summary_row
+    from .life import drop_damage_from_result
+    cols = summary_row(result)
+    cols["t_reached_s"] = cols.pop("t_end_s")
+    cols["n_overload_events"] = len(getattr(result, "events", None) or [])
+    try:
+        dmg = drop_damage_from_result(result, machine.bearing, machine.life)
+        cols["miner_damage_TDB1"], cols["miner_damage_TDB2"] = float(dmg[0].damage), float(dmg[1].damage)
+    except ValueError as exc:                    # e.g. a history the life model cannot rate
+        cols["miner_damage_TDB1"] = cols["miner_damage_TDB2"] = None
+        cols["miner_damage_error"] = str(exc)
+    return cols
 
 
 def _is_done(store, key, retry_failed):
