@@ -82,3 +82,73 @@ def drop_overview(result, fig=None):
         contact_force(result, b, ax=axs[b, 2])
     fig.tight_layout()
     return fig
+
+
+def regime_map(cells, grid, value="p_backward_whirl", ax=None, supports=None, annotate="p_stopped",
+               cmap="magma_r", vmax=1.0, title=None):
+    """Heatmap of one whirl grid (``rotordrop.whirl_study`` table): support x mu_k, colour =
+    ``value``; each square shows the value and, in brackets, ``annotate`` (default: the fraction
+    of drops stopped at the AMB air gap)."""
+    from .whirl_study import map_matrix
+    ax = _ax(ax)
+    sup, mus, m = map_matrix(cells, grid, value, supports)
+    im = ax.imshow(m, cmap=cmap, vmin=0.0, vmax=vmax, aspect="auto", origin="upper")
+    extra = map_matrix(cells, grid, annotate, sup)[2] if annotate else None
+    for i in range(len(sup)):
+        for j in range(len(mus)):
+            if np.isnan(m[i, j]):
+                continue
+            txt = f"{m[i, j]:.2g}"
+            if extra is not None and not np.isnan(extra[i, j]) and extra[i, j] > 0:
+                txt += f"\n({extra[i, j]:.2g})"
+            ax.text(j, i, txt, ha="center", va="center", fontsize=7,
+                    color="white" if m[i, j] > 0.6 * vmax else "black")
+    ax.set_xticks(range(len(mus)), [f"{x:g}" for x in mus])
+    ax.set_yticks(range(len(sup)), sup)
+    ax.set_xlabel(r"$\mu_k$")
+    ax.set_title(title or f"{grid}: {value}", fontsize=9)
+    ax.figure.colorbar(im, ax=ax, shrink=0.8, label=value)
+    return ax
+
+
+def onset_probabilities(curve, ax=None, **kw):
+    """Backward-whirl probability with its Wilson interval per numerical variant
+    (``whirl_study.onset_curve``)."""
+    ax = _ax(ax)
+    labels = [lab for lab, _ in curve]
+    p = np.array([c["p_backward_whirl"] for _, c in curve], dtype=float)
+    lo = np.array([c["p_backward_whirl_lo"] for _, c in curve], dtype=float)
+    hi = np.array([c["p_backward_whirl_hi"] for _, c in curve], dtype=float)
+    y = np.arange(len(labels))
+    ax.errorbar(p, y, xerr=[p - lo, hi - p], fmt="o", capsize=3, **kw)
+    ax.set_yticks(y, labels)
+    ax.set_xlim(-0.02, 1.02)
+    ax.set_xlabel("P(backward whirl) over drop phases, Wilson 95 %")
+    return ax
+
+
+def force_ranges(cells, grid, prefix="run_max", ax=None, supports=None, lines=(18e3, 121e3), log=True):
+    """Median (marker) and min-max range (bar) over the drop phases of a force column of a whirl
+    grid (``prefix`` "run_max" or "first_impact"), against mu_k, one colour per support; dashed
+    lines at ``lines`` (default: the paper's 18 kN and 121 kN)."""
+    from .whirl_study import map_matrix
+    ax = _ax(ax)
+    sup, mus, med = map_matrix(cells, grid, f"{prefix}_median_N", supports)
+    lo = map_matrix(cells, grid, f"{prefix}_min_N", sup)[2]
+    hi = map_matrix(cells, grid, f"{prefix}_max_N", sup)[2]
+    mus = np.asarray(mus)
+    width = 0.6 * (np.min(np.diff(mus)) if mus.size > 1 else 0.1)
+    for i, s in enumerate(sup):
+        x = mus + (i - (len(sup) - 1) / 2) * width / max(len(sup), 1)
+        ok = ~np.isnan(med[i])
+        ax.errorbar(x[ok], med[i, ok] / 1e3, yerr=[(med[i] - lo[i])[ok] / 1e3, (hi[i] - med[i])[ok] / 1e3],
+                    fmt="o", ms=3, capsize=2, lw=0.8, label=s)
+    for f in lines or ():
+        ax.axhline(f / 1e3, color="k", ls="--", lw=0.8)
+        ax.text(mus[0], f / 1e3 * 1.05, f"{f / 1e3:g} kN (paper)", fontsize=7)
+    if log:
+        ax.set_yscale("log")
+    ax.set_xlabel(r"$\mu_k$")
+    ax.set_ylabel(f"{prefix.replace('_', ' ')} force [kN]")
+    ax.set_title(grid, fontsize=9)
+    return ax

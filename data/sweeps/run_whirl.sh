@@ -1,5 +1,5 @@
 #!/bin/sh
-# The whole whirl ensemble of notebook 11 (1120 drops of 0.5 s), then its summary table.
+# The whole whirl ensemble of notebook 11 (2080 drops of 0.5 s), then its summary table.
 # Run from the repository root:  sh data/sweeps/run_whirl.sh
 set -e
 for g in whirl_map_flexible_free whirl_map_flexible_seized whirl_onset_flexible \
