@@ -129,7 +129,52 @@ def cell(grid, support, mu):
 
 
 # %% [markdown]
-# READING_PLACEHOLDER
+# What the maps say (the numbers are asserted in the next cell):
+#
+# * **Friction sets the regime.** With the paper's $\mu_k$ = 0.1 and below, the flexible rotor on a
+#   free race does not whirl on the stiff supports (no support, Design_4/5, the damped rings: 0 or 1 of
+#   8 drops; Design_3 already 4 of 8 at $\mu_k$ = 0.1). From $\mu_k$ = 0.2 whirl appears, at 0.3 it is
+#   the likelier outcome on every lightly damped support that does not reach the AMB gap first, at 0.4
+#   almost certain. On the rigid support the whirl speed is −0.4 to −0.6 × spin: dry-friction backward
+#   whirl.
+# * **The two softest rings never whirl — because they fail first.** With Design_1 and Design_2
+#   ($K_s$ = 2.95 and 7.3 MN/m) the shaft reaches the magnetic bearings' 0.2 mm air gap within the
+#   first ~7–15 ms, at every friction, in every drop of the flexible rotor (75–100 % for the rigid rotor):
+#   the ring sags 20–50 µm under the rotor and lets the first drop run through. A touchdown bearing that lets the rotor hit the AMB is not a design.
+# * **The paper's rings with the paper's damping (ζ = 0.001–0.002: Design_3–5, Cs1, Cs2) are worse
+#   than no support once whirl starts**: the soft, all-but-undamped ring lets the whirling shaft
+#   travel, and those drops end at the AMB gap, typically 20–170 ms into the drop (the brackets).
+# * **Damping, not stiffness, is what keeps whirl away.** The Design_4 ring with ζ = 0.2
+#   (`design4_z20`, beyond the paper) has no backward whirl up to $\mu_k$ = 0.2 for the flexible rotor
+#   and up to 0.4 for the rigid rotor, and the full run in all those drops; ζ = 0.05 sits in between.
+# * **A seized race** (the inner race cannot spin up; the shaft slides on it) moves onset to lower
+#   friction and turns every whirl into a run to the AMB gap; **the rigid rotor** on rigid supports
+#   whirls at every friction, at −0.8 to −1 × spin, the regime of the paper's Fig. 12 forces.
+
+# %%
+FF, FS, RF, RS = (MAPS[k] for k in [("flexible", "free"), ("flexible", "seized"), ("rigid", "free"), ("rigid", "seized")])
+for sup in ("rigid", "design4", "design5", "design4_z05", "design4_z20"):       # no whirl at the paper's mu
+    assert cell(FF, sup, 0.05)["n_backward_whirl"] == 0 and cell(FF, sup, 0.1)["n_backward_whirl"] <= 1, sup
+assert cell(FF, "rigid", 0.3)["p_backward_whirl"] > 0.5 and cell(FF, "rigid", 0.4)["p_backward_whirl"] == 1.0
+assert -0.7 < cell(FF, "rigid", 0.3)["whirl_ratio_median"] < -0.3
+for g in (FF, FS):                                   # the soft rings reach the AMB gap at the first drop
+    for sup in ("design1", "design2"):
+        for mu in (0.05, 0.1, 0.2, 0.3, 0.4, 0.5):
+            c = cell(g, sup, mu)
+            assert c["p_stopped"] == 1.0 and c["median_stop_time_s"] < 0.02 and c["n_backward_whirl"] == 0
+for g in (RF, RS):
+    for sup in ("design1", "design2"):
+        assert all(cell(g, sup, mu)["p_stopped"] >= 0.75 for mu in (0.05, 0.1, 0.2, 0.3, 0.4, 0.5))
+for mu in (0.05, 0.1, 0.2):                          # damping keeps whirl away
+    assert cell(FF, "design4_z20", mu)["n_clean"] == 8
+for mu in (0.05, 0.1, 0.2, 0.3, 0.4):
+    assert cell(RF, "design4_z20", mu)["n_clean"] == 8
+for sup in ("design3", "design4", "design5", "Cs1", "Cs2"):   # paper damping: whirl, then the AMB gap
+    c = cell(FF, sup, 0.3)
+    assert c["p_backward_whirl"] >= 0.5 and c["p_stopped"] >= 0.25, sup
+assert all(cell(RF, "rigid", mu)["p_backward_whirl"] >= 0.85 and cell(RF, "rigid", mu)["p_stopped"] == 0
+           for mu in (0.05, 0.1, 0.2, 0.3, 0.4, 0.5))
+assert all(-1.05 < cell(RF, "rigid", mu)["whirl_ratio_median"] < -0.75 for mu in (0.05, 0.1, 0.2, 0.3, 0.4, 0.5))
 
 # %% [markdown]
 # ## Onset is a probability, not a threshold
@@ -161,8 +206,28 @@ for g, curve in onset.items():
                      f"{c['p_stopped']:.2f} | {c['run_max_median_N'] / 1e3:.1f} / {c['run_max_max_N'] / 1e3:.1f} |")
 display(Markdown("\n".join(lines)))
 
+# %%
+fl, rg = dict(onset["whirl_onset_flexible"]), dict(onset["whirl_onset_rigid"])
+for lab, c in fl.items():
+    if lab != "modes 2":
+        assert 9 <= c["n_backward_whirl"] <= 11 and fisher["whirl_onset_flexible", lab] >= 0.7, lab
+assert fl["modes 2"]["n_backward_whirl"] == 16
+assert rg["reference"]["n_backward_whirl"] == 15 and rg["rtol 1e-07"]["n_backward_whirl"] == 10
+assert 0.05 < fisher["whirl_onset_rigid", "rtol 1e-07"] < 0.15
+assert all(c["n_backward_whirl"] >= 15 for lab, c in rg.items() if lab.startswith("slip"))
+
 # %% [markdown]
-# ONSET_PLACEHOLDER
+# For the **flexible rotor at $\mu_k$ = 0.3** the probability of backward whirl is about 0.6 and does
+# not move beyond sampling error under any numerical change: 9–11 of 16 phases whirl whether the
+# tolerance is $10^{-5}$ or $10^{-7}$, with 7 or 10 modes, and over a five-fold range of the stick band
+# (Fisher exact p ≥ 0.7 against the reference). Which phases whirl changes — single drops are not
+# reproducible predictions — but the probability is. The one choice that matters is physical: the
+# **rigid rotor** (2 modes) whirls in 16 of 16.
+#
+# For the **rigid rotor at $\mu_k$ = 0.1** the reference (rtol $10^{-5}$) whirls in 15 of 16 phases and
+# rtol $10^{-7}$ in 10 of 16 (Fisher p ≈ 0.08: a hint, not resolved by 16 phases). So the rigid-rotor
+# probabilities of the maps (rtol $10^{-5}$) may overstate onset near $\mu_k$ = 0.1 by up to ~0.3;
+# whirl remains the likelier outcome either way, and the stick band does not matter (15–16 of 16).
 
 # %% [markdown]
 # ## Forces: first impact and run maximum
@@ -184,7 +249,11 @@ ax.legend(fontsize=7, ncol=2)
 fig.savefig(FIG / "fig11_first_impact.png", dpi=120)
 
 # %% [markdown]
-# FORCES_PLACEHOLDER
+# The **first impact** does not depend on friction (it happens before the race spins up): ~1.6 kN on the
+# rigid support (flexible rotor; 3.2 kN for the rigid rotor), 0.9–1.7 kN on the stiffer rings and
+# 0.4–0.5 kN on Design_1/2, the ring adding a soft spring in series. The **run maximum** is where whirl shows: for the
+# flexible rotor on a free race it never reaches 18 kN in this ensemble (at most ~14 kN, rigid support,
+# $\mu_k$ ≥ 0.3). Forces of the paper's order come from whirl of the rigid rotor or on a seized race:
 
 # %%
 hits18 = ws.reachable(cells, 18e3, grids=set(MAPS.values()))
@@ -196,8 +265,33 @@ for c in hits18:
                  f" of {c['n_drops']} | {c['run_max_max_N'] / 1e3:.1f} | {c['p_stopped']:.2f} |")
 display(Markdown("\n".join(lines)))
 
+# %%
+free_maps = {FF, RF}
+assert max(c["run_max_max_N"] for c in cells if c["grid"] == FF) < 18e3
+full18 = [c for c in hits18 if c["p_stopped"] < 1.0 and c["race"] == "free"]
+assert {(c["rotor"], c["support"]) for c in full18} == {("rigid", "rigid")}
+assert {c["race"] for c in hits18 if c["grid"] not in free_maps} == {"seized"}
+assert all(21e3 < c["run_max_max_N"] < 37e3 for c in full18)
+assert all(c["p_stopped"] == 1.0 for c in hits18 if c["race"] == "seized" and c["support"] != "rigid")
+assert len(hits121) == 4 and all(c["grid"] == RS and c["support"] != "rigid" and c["p_stopped"] == 1.0
+                                  and c["p_run_max_over_18kN"] <= 0.25 and c["p_overload"] > 0 for c in hits121)
+fi = [c["first_impact_median_N"] for c in cells if c["grid"] == FF and c["support"] == "rigid"]
+assert all(1.4e3 < f < 1.8e3 for f in fi)                  # friction-independent first impact
+
 # %% [markdown]
-# REACH_PLACEHOLDER
+# So, with the paper's own equations:
+#
+# * **18 kN** (Fig. 12) is reached in full runs only by the **rigid rotor on rigid supports with a free
+#   race** (21–36 kN over $\mu_k$ 0.1–0.5, backward whirl at about −0.9 × spin) — the paper's Fig. 12
+#   range. Every other drop that passed 18 kN had a seized race and ended at the AMB gap: the whirl
+#   force runs away until the shaft reaches the 0.2 mm gap (seized race on rigid supports: 33–95 kN by
+#   then).
+# * **121 kN** is crossed in only a few drops (1–2 of 8 in four cells), all rigid rotor + seized race
+#   on a ring support, at the very instant the shaft reaches the AMB gap (the run's last step); they pass
+#   the ISO 76 static limit of the balls by far (overload flagged), where the elastic Hertz model is
+#   no longer a force prediction. **What stops them is the AMB air gap**: with the 0.2 mm gap of the data
+#   (twice the TDB gap, the paper's rule), the machine meets its magnetic bearings before a
+#   100 kN-class force can develop in any full run.
 
 # %% [markdown]
 # ## One whirl, live
@@ -236,13 +330,43 @@ for g in MAPS.values():
                  f"{max(c['miner_damage_max'] for c in mine):.2g} |")
 display(Markdown("\n".join(lines)))
 
+# %%
+assert max(c["miner_damage_max"] for c in cells if c["grid"] in MAPS.values()) < 1e-4
+assert np.median([c["miner_damage_median"] for c in cells if c["grid"] == FF]) < 1e-7
+
 # %% [markdown]
-# DAMAGE_PLACEHOLDER
+# Per drop, the rolling-contact fatigue damage is tiny (median ~3e-9 of the L10 life for a free race;
+# ~1e-5 at worst, rigid rotor in whirl): the paper's life question is not decided by fatigue of single
+# drops but by the static overload and the AMB contact that whirl brings. A seized race does no
+# rolling (no revolutions, ~1e-13) — its damage is wear and dents, which ISO 281 does not rate.
 
 # %% [markdown]
 # ## The design question
 #
-# RECOMMEND_PLACEHOLDER
+# The paper asks for the design "to decrease the erratic and whirling motion". Over the plausible
+# friction range — $\mu_k$ 0.1–0.3 for a dry steel shaft on a steel inner race (an ASSUMPTION; the paper
+# uses 0.1 and gives no range) — and counting a drop as good only when it runs the full 0.5 s without
+# backward whirl ("clean"), the tables below rank the supports. From these 2080 drops:
+#
+# * **Recommended: a ring of Design_4's stiffness ($K_s$ ≈ 26 MN/m, 0.76 mm) with a damping ratio of
+#   about 0.2** (`design4_z20`, ≈ 1.9 kN s/m — beyond the paper's 0.001–0.002, e.g. an elastomer-backed
+#   or squeeze-film-damped ring). It was the best support for both rotor models: for the flexible rotor
+#   23 of 24 drops clean over $\mu_k$ 0.1–0.3 (Wilson 95 %: 0.80–0.99; the one whirl at $\mu_k$ = 0.3),
+#   for the rigid rotor 24 of 24; no backward whirl at all up to $\mu_k$ = 0.2 (flexible) and 0.4
+#   (rigid); run-max force ≤ 2.4 kN.
+# * **Not recommended:** the paper's tolerance rings with the paper's damping (Design_3–5, Cs1, Cs2):
+#   they whirl in 25–88 % of drops from $\mu_k$ = 0.2 and those whirls end at the AMB gap; the two
+#   softest rings (Design_1, 2) let the shaft reach the AMB gap in 75–100 % of drops (every drop of the
+#   flexible rotor). No support (rigid outer
+#   race) never reaches the AMB gap but whirls at $\mu_k$ ≥ 0.3 with up to ~14 kN (flexible rotor) and
+#   at every friction, with 21–36 kN, for the rigid rotor.
+#
+# Limits of this recommendation, which is no wider than the runs: one rotor, one speed (18000 rpm),
+# the 0.1 mm / 0.2 mm gaps, eight drop phases per cell (a probability of 0/8 means < 0.37 at 95 %),
+# 0.5 s drops, damping ratios 0.05 and 0.2 tried on one ring stiffness only, and a seized race in
+# which `design4_z20` still whirls at $\mu_k$ = 0.3 in 6 of 8 drops (a seized race needs its own remedy:
+# a race that spins up). The damped ring's damping is an assumption about hardware the paper does not
+# describe.
 
 # %%
 MU_PLAUSIBLE = (0.1, 0.3)
@@ -256,3 +380,6 @@ for key in (("flexible", "free"), ("rigid", "free")):
                      f"[{x['p_clean_lo']:.2f}, {x['p_clean_hi']:.2f}] | {x['worst_p_backward_whirl']:.2f} | "
                      f"{x['worst_p_stopped']:.2f} | {x['max_run_max_N'] / 1e3:.1f} |")
     display(Markdown("\n".join(lines)))
+    rank_by = {x["support"]: x for x in rank}
+    assert rank[0]["support"] == "design4_z20" and rank[0]["n_clean"] >= 23 and rank[0]["max_run_max_N"] < 2.5e3
+    assert rank_by["design1"]["n_clean"] == 0 and rank_by["design2"]["n_clean"] <= 1

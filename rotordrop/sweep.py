@@ -9,6 +9,8 @@ Every finished case is written to the sweep's directory the moment it arrives (t
 ``rotordrop.cache``: ``<key>.npz`` + ``<key>.json``, each written to a temporary name and renamed),
 so an interrupted sweep resumes by recomputing only the cases without a row. The worker sends the
 saved result back to the caller, which writes it: a cluster needs no shared file system.
+A finished case's row also carries its diagnostics (``diagnostic_columns``: labels, first-impact
+peaks, whirl ratios, ``stopped``, static-overload count, Miner damage), so the CSV is a regime table.
 A case that raises (``SimulationError``, ``ValueError``, ...) is stored with status ``failed`` and
 its error; the others go on. A worker that dies gives status ``crashed``, retried on resume.
 
