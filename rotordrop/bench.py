@@ -14,7 +14,9 @@ numba compile warm-up. Reported (one JSON object with ``--json``):
   ``scipy.integrate.solve_ivp`` (RK45, same tolerances and the same stability step limit, without
   which RK45 lets the stiffest mode grow unseen) on the first ``baseline_window_s`` of the drop,
   and ``speedup_vs_solve_ivp`` = that per-simulated-second cost divided by the kernel's over the
-  same window (integration only, model assembly excluded on both sides).
+  same window (integration only, model assembly excluded on both sides);
+* ``whirl_real_time_factor``: the same for the whirl case (free race, mu_kinetic 0.3, drop phase
+  0, ``t_end_s``): dry-friction backward whirl, with ``whirl_steps`` and ``whirl_label``.
 """
 from __future__ import annotations
 
@@ -99,11 +101,45 @@ def baseline_solve_ivp(case):
     return wall, sol.t.size - 1
 
 
+def sweep_parallel_speedup(n_cases=16, t_end_s=0.05, workers=2) -> dict:
+    """Wall time of ``n_cases`` short drops (distinct drop phases, fresh stores) serial / on
+    ``workers`` local processes, both measured here in one run (the machine's load average
+    before it is reported alongside: on a shared machine other processes take cores too).
+
+    Each leg is ``run_sweep`` end to end: pool start, the drops, moving the results back and
+    writing the store.
+    """
+    import math
+    import os
+    import tempfile
+
+    from .drop import DropCase
+    from .sweep import run_sweep, start_method, warm_up
+    warm_up()
+    cases = [DropCase(t_end_s=t_end_s, drop_phase_rad=2 * math.pi * i / n_cases) for i in range(n_cases)]
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    walls = {}
+    for n in (1, workers):
+        with tempfile.TemporaryDirectory() as store:
+            t0 = time.perf_counter()
+            rep = run_sweep(cases, store, workers=n, progress=False, warm=False)
+            walls[n] = time.perf_counter() - t0
+            if rep.failed or rep.computed != n_cases:
+                raise RuntimeError(f"sweep bench: {rep.failed} of {n_cases} drops failed")
+    return {"sweep_parallel_speedup": walls[1] / walls[workers], "sweep_cases": n_cases,
+            "sweep_case_t_end_s": t_end_s, "sweep_workers": workers, "sweep_serial_wall_s": walls[1],
+            "sweep_parallel_wall_s": walls[workers], "sweep_start_method": start_method(),
+            "sweep_load_average_1min": load}
+
+
 def run_bench(t_end_s=1.0, repeats=3, baseline_window_s=0.012, machine=None) -> dict:
     from .drop import DropCase, simulate
     case = DropCase(machine=machine, t_end_s=t_end_s, support="rigid")
     simulate(dataclasses.replace(case, t_end_s=1e-3))        # compile / load the numba cache
     wall, res = _kernel_window(case, repeats)
+    if not np.any(res.contact_force_N > 0):       # every figure below is about the impact
+        raise ValueError(f"bench.t_end = {t_end_s:g} s ends before the first impact (no contact force in "
+                         f"the run; the shaft falls the air gap in ~4.5 ms): accepted t_end >= 0.01 s")
     tight = simulate(dataclasses.replace(case, rtol=case.rtol / 100, atol_m=case.atol_m / 100))
     pk = res.peaks()
     pt = tight.peaks()
@@ -113,6 +149,7 @@ def run_bench(t_end_s=1.0, repeats=3, baseline_window_s=0.012, machine=None) -> 
     kwall, _ = _kernel_window(window, repeats)
     bwall, bsteps = baseline_solve_ivp(window)
     cost = where_the_time_goes(case, repeats)
+    whirl = whirl_speed(case, repeats)
     return {
         "simulated_s": t_end_s,
         "wall_s": wall,
@@ -132,5 +169,16 @@ def run_bench(t_end_s=1.0, repeats=3, baseline_window_s=0.012, machine=None) -> 
         "baseline_wall_per_simulated_s": bwall / baseline_window_s,
         "speedup_vs_solve_ivp": (bwall / baseline_window_s) / (kwall / baseline_window_s),
         "repeats": repeats,
+        **whirl,
         **cost,
+        **sweep_parallel_speedup(),
     }
+
+
+def whirl_speed(case, repeats) -> dict:
+    """Real-time factor of the bench's whirl case: ``case`` with a free race at mu_kinetic 0.3."""
+    from .drop import classify
+    whirl = case.replace(mu_kinetic=0.3, drop_phase_rad=0.0)
+    wall, res = _kernel_window(whirl, repeats)
+    return {"whirl_real_time_factor": whirl.t_end_s / wall, "whirl_wall_s": wall,
+            "whirl_steps": res.stats["steps"], "whirl_label": list(classify(res).label)}
