@@ -560,17 +560,21 @@ def load_tolerance_rings(path=None) -> dict:
     return _in_file(path, parse)
 
 
-def load_supports(path=None) -> dict:
-    """``data/supports.toml`` as ``{name: SupportConfig}``."""
+def load_supports(path=None, rings=None) -> dict:
+    """``data/supports.toml`` as ``{name: SupportConfig}``; a ``ring`` must name a design of
+    ``rings`` (default: the bundled Table 5, ``load_tolerance_rings()``)."""
     path = Path(path) if path else DATA_DIR / "supports.toml"
     raw = _read_toml(path)
 
     def parse():
+        designs = rings if rings is not None else load_tolerance_rings()
         out = {}
         for name, t in raw.items():
             if not isinstance(t, dict):
                 raise ValueError(f"[{name}]: {name} = {t!r} must be a table [{name}] with kind and source")
             out[name] = _build(SupportConfig, {**t, "name": name}, f"[{name}]")
+            if out[name].ring is not None and out[name].ring not in designs:
+                raise ValueError(f"[{name}]: ring = {out[name].ring!r} is not one of {sorted(designs)}")
         return out
     return _in_file(path, parse)
 
@@ -612,8 +616,8 @@ def race_spin_inertia(bearing: dict) -> float:
 def machine_from_dict(raw: dict, where: str = "machine", supports=None, rings=None) -> Machine:
     """Build a ``Machine`` from a parsed TOML dict (used by ``load_machine`` and case files)."""
     # the support and ring files name themselves in their errors: load them outside this file's prefix
-    supports = supports if supports is not None else load_supports()
     rings = rings if rings is not None else load_tolerance_rings()
+    supports = supports if supports is not None else load_supports(rings=rings)
 
     def parse():
         if not isinstance(raw, dict):
