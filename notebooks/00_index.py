@@ -33,6 +33,7 @@
 # | 08_bearing_life | rating life (Eqs. 40–41, ISO 281) and damage per drop |
 # | 09_reproduction_summary | every number of the paper beside ours |
 # | 10_explorer | sliders: rerun the drop and watch what changes |
+# | 11_whirl_and_design | whirl regime maps over friction, support, rotor model and race (2080 drops, read from a committed table), onset as a probability, where 18 kN and 121 kN are reachable, the damped-ring recommendation |
 #
 # ## How to run
 # ```
