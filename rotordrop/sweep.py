@@ -9,6 +9,8 @@ Every finished case is written to the sweep's directory the moment it arrives (t
 ``rotordrop.cache``: ``<key>.npz`` + ``<key>.json``, each written to a temporary name and renamed),
 so an interrupted sweep resumes by recomputing only the cases without a row. The worker sends the
 saved result back to the caller, which writes it: a cluster needs no shared file system.
+A finished case's row also carries its diagnostics (``diagnostic_columns``: labels, first-impact
+peaks, whirl ratios, ``stopped``, static-overload count, Miner damage), so the CSV is a regime table.
 A case that raises (``SimulationError``, ``ValueError``, ...) is stored with status ``failed`` and
 its error; the others go on. A worker that dies gives status ``crashed``, retried on resume.
 A stored result is reused only after ``cache.verify_result`` (its row is a row of this key, the
@@ -64,7 +66,7 @@ from .params import _read_toml
 from .validation import check_int, check_keys
 
 __all__ = ["grid", "load_grid", "run_sweep", "SweepReport", "load_summary", "write_csv",
-           "default_workers", "local_executor", "warm_up", "varied_fields", "connect", "format_table", "with_support"]
+           "default_workers", "diagnostic_columns", "local_executor", "warm_up", "varied_fields", "connect", "format_table", "with_support"]
 
 CASE_FIELDS = tuple(f.name for f in dataclasses.fields(DropCase) if f.name != "machine")
 
@@ -270,7 +272,38 @@ def _compute(case, key):
     with tempfile.TemporaryDirectory() as tmp:
         p = result.save(Path(tmp) / "r.npz")
         data = p.read_bytes()
-    return result_row(case, key, result, wall_s=wall, digest=file_digest(data)), data
+    row = result_row(case, key, result, wall_s=wall, digest=file_digest(data))
+    row.update(diagnostic_columns(result, case.machine))
+    return row, data
+
+
+def diagnostic_columns(result, machine) -> dict:
+    """Columns a finished drop adds to its sweep row: ``drop.diagnostics.summary_row`` (labels,
+    first-impact peaks, whirl ratios, ``stopped``; its ``t_end_s``, the time reached, renamed
+    ``t_reached_s`` so the case's own field stays), ``n_overload_events`` (ISO 76 static ball
+    overloads in ``result.events``) and ``miner_damage_TDB1/2`` (``life.drop_damage_from_result``).
+
+    >>> from rotordrop.drop.diagnostics import synthetic_result
+    >>> from rotordrop.params import load_machine
+    >>> import numpy as np
+    >>> t = np.linspace(0.0, 0.1, 1001)
+    >>> rest = np.column_stack([np.zeros(t.size), np.full(t.size, -1e-4)])
+    >>> c = diagnostic_columns(synthetic_result(t, rest, 150.0, 1885.0), load_machine())
+    >>> c["label_TDB1"], c["t_reached_s"], c["n_overload_events"], c["miner_damage_TDB1"] >= 0.0
+    ('rolling', 0.1, 0, True)
+    """
+    from .drop.diagnostics import summary_row
+    from .life import drop_damage_from_result
+    cols = summary_row(result)
+    cols["t_reached_s"] = cols.pop("t_end_s")
+    cols["n_overload_events"] = len(getattr(result, "events", None) or [])
+    try:
+        dmg = drop_damage_from_result(result, machine.bearing, machine.life)
+        cols["miner_damage_TDB1"], cols["miner_damage_TDB2"] = float(dmg[0].damage), float(dmg[1].damage)
+    except ValueError as exc:                    # e.g. a history the life model cannot rate
+        cols["miner_damage_TDB1"] = cols["miner_damage_TDB2"] = None
+        cols["miner_damage_error"] = str(exc)
+    return cols
 
 
 def _is_done(store, key, retry_failed, why=None):
