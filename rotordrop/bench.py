@@ -56,7 +56,7 @@ def where_the_time_goes(case, repeats=3) -> dict:
     ys = {"contact": np.ascontiguousarray(y[touching]), "free": np.ascontiguousarray(y[~touching])}
     out = np.zeros(model.y0.size)
     aux = np.zeros(N_AUX)
-    args = (model.P, model.phi, model.kd, model.dd, model.G, model.grav, model.ux, model.uy, np.zeros((2, 2)))
+    args = (model.params, model.modal, np.zeros((2, 2)))
     per_call, iters = {}, {}
     for name in ("free", "contact"):
         states = ys[name]

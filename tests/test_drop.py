@@ -9,7 +9,7 @@ import pytest
 
 from rotordrop import fe, load_machine
 from rotordrop.drop import DropCase, DropResult, SimulationError, simulate
-from rotordrop.drop.layout import N_AUX, P_JI, P_JP, P_RI, P_RS, offsets
+from rotordrop.drop.layout import N_AUX, offsets
 from rotordrop.drop.model import GRAVITY_M_S2, build_model
 from rotordrop.drop.reference import NumpyDropRHS
 from rotordrop.params import SupportConfig
@@ -78,15 +78,15 @@ def test_mirror_symmetric_machine_gives_mirror_symmetric_bearing_histories():
 def test_friction_spins_races_up_and_rotor_down_with_matching_impulse():
     case = DropCase(t_end_s=0.3)
     r = simulate(case)
-    P = build_model(case).P
+    P = build_model(case).params
     impulse = np.trapezoid(r.friction_force_N, r.t, axis=0)          # per TDB [N s]
-    d_rotor = P[P_JP] * (r.rotor_speed_rad_s[-1] - r.rotor_speed_rad_s[0])
-    d_races = P[P_JI] * (r.race_speed_rad_s[-1] - r.race_speed_rad_s[0])
+    d_rotor = P.rotor_polar_inertia_kg_m2 * (r.rotor_speed_rad_s[-1] - r.rotor_speed_rad_s[0])
+    d_races = P.race_inertia_kg_m2 * (r.race_speed_rad_s[-1] - r.race_speed_rad_s[0])
     assert d_rotor < 0 and np.all(d_races > 0)
-    assert d_rotor == pytest.approx(-P[P_RS] * impulse.sum(), rel=0.01)
-    assert d_races == pytest.approx(P[P_RI] * impulse, rel=0.01)
+    assert d_rotor == pytest.approx(-P.shaft_radius_m * impulse.sum(), rel=0.01)
+    assert d_races == pytest.approx(P.race_bore_radius_m * impulse, rel=0.01)
     # the races end up rolling with the shaft surface (stick band of the friction law)
-    surface = r.rotor_speed_rad_s[-1] * P[P_RS] / P[P_RI]
+    surface = r.rotor_speed_rad_s[-1] * P.shaft_radius_m / P.race_bore_radius_m
     assert np.allclose(r.race_speed_rad_s[-1], surface, rtol=0.01)
 
 
@@ -119,8 +119,7 @@ def test_compiled_kernel_matches_numpy_reference_at_random_states():
                 y[off["outer"]:off["outer"] + 8] += rng.normal(0, 1e-6, 8) * np.tile([1, 1, 1e3, 1e3], 2)
             out = np.zeros_like(y)
             aux = np.zeros(N_AUX)
-            st = kernel.rhs(0.0, y, model.P, model.phi, model.kd, model.dd, model.G, model.grav,
-                            model.ux, model.uy, np.zeros((2, 2)), out, aux)
+            st = kernel.rhs(0.0, y, model.params, model.modal, np.zeros((2, 2)), out, aux)
             assert st == 0
             expect = ref(0.0, y)
             assert np.linalg.norm(out - expect) <= 1e-10 * np.linalg.norm(expect)
@@ -153,12 +152,11 @@ def test_a_stated_penetration_limit_ends_the_drop_with_a_result_not_an_error():
 
 
 def test_numerical_failure_raises_with_time_and_partial_history():
-    from rotordrop.drop.layout import P_E
     from rotordrop.drop.model import build_model
     from rotordrop.drop.simulate import integrate_history
     case = DropCase(t_end_s=0.02)
     model = build_model(case)
-    model.P[P_E] = np.nan                   # a contact law that returns NaN at first touch
+    model = dataclasses.replace(model, params=model.params._replace(E_Pa=np.nan))   # NaN at first touch
     with pytest.raises(SimulationError) as exc:
         integrate_history(case, model)
     err = exc.value
@@ -239,8 +237,7 @@ def test_one_right_hand_side_has_the_signs_of_a_spinning_shaft_on_a_resting_race
     y[:N] = np.linalg.lstsq(model.phi, target, rcond=None)[0]
     out = np.zeros_like(y)
     aux = np.zeros(N_AUX)
-    kernel.rhs(0.0, y, model.P, model.phi, model.kd, model.dd, model.G, model.grav, model.ux, model.uy,
-               np.zeros((2, 2)), out, aux)
+    kernel.rhs(0.0, y, model.params, model.modal, np.zeros((2, 2)), out, aux)
     from rotordrop.drop.layout import A_FN, A_FT, A_FX, A_FY, AUX_PER_BEARING
     for b in range(2):
         ab = AUX_PER_BEARING * b

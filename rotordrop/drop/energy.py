@@ -9,9 +9,7 @@ import math
 
 import numpy as np
 
-from .layout import (A_DX, A_DY, A_FT, A_PEN, AUX_PER_BEARING, P_CLR, P_E, P_GRAV, P_JI, P_K0,
-                     P_JP, P_KRB, P_KS, P_KZ, P_L, P_MO, P_MTOT, P_NB, P_RI, P_RIGID, P_RS, P_ZGAP, P_RACE_MASS, P_MI,
-                     offsets)
+from .layout import A_DX, A_DY, A_FT, A_PEN, AUX_PER_BEARING, offsets
 
 
 def contact_potential_energy(delta, E, length, radial_gap):
@@ -48,13 +46,13 @@ def race_translation_friction_work(model, t, y, aux) -> np.ndarray:
     off = offsets(N)
     pos = y[:, :N] @ model.phi.T                     # shaft x1, y1, x2, y2
     total = np.zeros(len(t))
-    if len(t) < 2 or model.P[P_RACE_MASS] > 0.5:    # a race with mass has it in its slip speed
+    if len(t) < 2 or model.params.race_mass:    # a race with mass has it in its slip speed
         return total
     for b in range(2):
         ab = AUX_PER_BEARING * b
         d = np.stack([aux[:, ab + A_DX], aux[:, ab + A_DY]], axis=1)
         u = pos[:, 2 * b:2 * b + 2].copy()
-        if model.P[P_RIGID] < 0.5:
+        if not model.params.rigid_support:
             o = off["outer"] + 4 * b
             u -= y[:, o:o + 2]
         c = u - d
@@ -78,7 +76,7 @@ def energy_budget(model, y: np.ndarray, aux: np.ndarray, t: np.ndarray) -> dict:
     ``lateral_mechanical`` is what is stored except spin (constant in a frictionless, undamped,
     balanced drop).
     """
-    P = model.P
+    P = model.params
     N = model.n_modal
     off = offsets(N)
     a = y[:, :N]
@@ -86,32 +84,32 @@ def energy_budget(model, y: np.ndarray, aux: np.ndarray, t: np.ndarray) -> dict:
     w = y[:, off["w"]]
     wi = y[:, off["wi"]:off["wi"] + 2]
     kinetic = 0.5 * np.sum(v * v, axis=1)
-    spin = 0.5 * P[P_JP] * w ** 2 + 0.5 * P[P_JI] * np.sum(wi ** 2, axis=1)
-    strain = 0.5 * np.sum(model.kd * a * a, axis=1)
-    gravity = -(a @ model.grav)
-    gap = P[P_RI] - P[P_RS]
+    spin = 0.5 * P.rotor_polar_inertia_kg_m2 * w ** 2 + 0.5 * P.race_inertia_kg_m2 * np.sum(wi ** 2, axis=1)
+    strain = 0.5 * np.sum(model.modal.stiffness * a * a, axis=1)
+    gravity = -(a @ model.modal.gravity)
+    gap = P.race_bore_radius_m - P.shaft_radius_m
     contact = np.zeros(len(y))
     balls = np.zeros(len(y))
     support = np.zeros(len(y))
     for b in range(2):
         ab = AUX_PER_BEARING * b
-        contact += contact_potential_energy(aux[:, ab + A_PEN], P[P_E], P[P_L], gap)
+        contact += contact_potential_energy(aux[:, ab + A_PEN], P.E_Pa, P.contact_length_m, gap)
         dx, dy = aux[:, ab + A_DX], aux[:, ab + A_DY]
-        balls += ball_set_potential_energy(dx, dy, y[:, off["cage"] + b], int(P[P_NB]), P[P_KRB], P[P_CLR])
-        balls += 0.5 * P[P_K0] * (dx ** 2 + dy ** 2)          # the race's weak centring
+        balls += ball_set_potential_energy(dx, dy, y[:, off["cage"] + b], P.n_balls, P.ball_constant_k_rb, P.radial_clearance_m)
+        balls += 0.5 * P.race_centering_stiffness_N_m * (dx ** 2 + dy ** 2)          # the race's weak centring
         o = off["outer"] + 4 * b
-        if P[P_RIGID] < 0.5:
-            kinetic += 0.5 * P[P_MO] * (y[:, o + 2] ** 2 + y[:, o + 3] ** 2)
-            support += 0.5 * P[P_KS] * (y[:, o] ** 2 + y[:, o + 1] ** 2)
-            gravity += P[P_MO] * P[P_GRAV] * y[:, o + 1]
-        if P[P_RACE_MASS] > 0.5:                           # the inner race's own translation
+        if not P.rigid_support:
+            kinetic += 0.5 * P.outer_race_mass_kg * (y[:, o + 2] ** 2 + y[:, o + 3] ** 2)
+            support += 0.5 * P.support_stiffness_N_m * (y[:, o] ** 2 + y[:, o + 1] ** 2)
+            gravity += P.outer_race_mass_kg * P.gravity_m_s2 * y[:, o + 1]
+        if P.race_mass:                           # the inner race's own translation
             r = off["race"] + 4 * b
             vx, vy = y[:, o + 2] + y[:, r + 2], y[:, o + 3] + y[:, r + 3]   # outer race: 0 if rigid
-            kinetic += 0.5 * P[P_MI] * (vx ** 2 + vy ** 2)
-            gravity += P[P_MI] * P[P_GRAV] * (y[:, o + 1] + y[:, r + 1])
+            kinetic += 0.5 * P.race_mass_kg * (vx ** 2 + vy ** 2)
+            gravity += P.race_mass_kg * P.gravity_m_s2 * (y[:, o + 1] + y[:, r + 1])
     z = y[:, off["z"]]
-    kinetic += 0.5 * P[P_MTOT] * y[:, off["vz"]] ** 2
-    axial = 0.5 * P[P_KZ] * np.maximum(np.abs(z) - P[P_ZGAP], 0.0) ** 2
+    kinetic += 0.5 * P.rotor_mass_kg * y[:, off["vz"]] ** 2
+    axial = 0.5 * P.axial_stiffness_N_m * np.maximum(np.abs(z) - P.axial_gap_m, 0.0) ** 2
     stored = {"kinetic": kinetic, "spin_kinetic": spin, "rotor_strain": strain, "contact_strain": contact,
               "ball_strain": balls, "support_strain": support, "gravity_potential": gravity,
               "axial_strain": axial}

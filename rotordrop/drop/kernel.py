@@ -32,11 +32,10 @@ import numba as nb
 import numpy as np
 
 from .. import bearing, contact, thrust
-from .layout import (A_DX, A_DY, A_FN, A_FT, A_FX, A_FY, A_FZ, A_ITER, A_PEN, A_QMAX,
-                     A_THRUST, A_VSLIP, A_WDOT, AUX_PER_BEARING, P_CAGE, P_CLR, P_CS, P_CZ,
-                     P_E, P_ECC, P_F0, P_F2, P_GRAV, P_JI, P_JP, P_KRB, P_KS, P_KZ, P_L, P_MAXPEN,
-                     P_MO, P_MTOT, P_MUK, P_MUS, P_NB, P_RI, P_RIGID, P_RS, P_VREG, P_ZGAP, P_AXIAL, P_K0,
-                     P_AMB_GAP, P_RACE_MASS, P_MI)
+from . import layout
+from .layout import (A_DX, A_DY, A_FN, A_FT, A_FX, A_FY, A_FZ, A_ITER, A_PEN, A_QMAX, A_THRUST, A_VSLIP,
+                     A_WDOT, AUX_PER_BEARING, BUFFER_FULL, DONE, FAIL_NEWTON, FAIL_NONFINITE, FAIL_STEP,
+                     RHS_NEWTON_FAILED, RHS_OK, STOP_AMB, STOP_PENETRATION)
 
 _jit = nb.njit(cache=True)
 normal_force = _jit(contact.normal_force)
@@ -46,6 +45,7 @@ friction_coefficient_slope = _jit(contact.friction_coefficient_slope)
 slip_velocity = _jit(contact.slip_velocity)
 ball_set_force_stiffness = _jit(bearing.ball_set_force_stiffness)
 axial_contact_force = _jit(thrust.axial_contact_force)
+state_offsets = _jit(layout.state_offsets)
 
 NEWTON_MAX_ITER = 60
 # first attempt with the friction law in the Jacobian: it converges in 2-5 iterations or cycles on
@@ -59,35 +59,35 @@ MU_BRACKET_TOL = 1e-10
 MU_BRACKET_MAX_ITER = 200
 
 
-def contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, mu_fixed):
+def contact_state(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, mu_fixed):
     """Forces at race offset ``d``: residual, contact force, Jacobian blocks.
 
     Returns ``(rx, ry, fx, fy, fn, mu, v_slip, qmax, pen, a11, a12, a21, a22, kxx, kxy, kyy)``:
     the residual ``F_contact + F_balls`` on the race, the force ``(fx, fy)`` of the shaft on the
     race, ``A = dF_contact/dc`` (c = u - d) and the ball-set stiffness ``K``, which includes the
-    small centring stiffness ``k0`` of the race in its clearance (``P_K0``): where no ball is
+    small centring stiffness ``k0`` of the race in its clearance (``p.race_centering_stiffness_N_m``): where no ball is
     loaded the massless race would otherwise be undetermined.
 
     ``mu_fixed``: NaN to take ``mu`` from the friction law at the slip speed, which depends on
     ``d`` through the contact normal (``A`` then carries ``fn t dmu/dc``); a number to hold ``mu``
     at that value (the bracketing fallback of ``race_equilibrium``).
     """
-    rs = P[P_RS]
-    ri = P[P_RI]
+    rs = p.shaft_radius_m
+    ri = p.race_bore_radius_m
     gap = ri - rs
-    cx, cy = ux - dx, uy - dy
+    cx, cy = px - dx, py - dy
     rc = math.sqrt(cx * cx + cy * cy)
     nx, ny = cx / rc, cy / rc
     pen = rc - gap
-    fn = normal_force(pen, P[P_E], P[P_L], gap)
-    dfn = normal_force_derivative(pen, P[P_E], P[P_L], gap)
+    fn = normal_force(pen, p.E_Pa, p.contact_length_m, gap)
+    dfn = normal_force_derivative(pen, p.E_Pa, p.contact_length_m, gap)
     vs = slip_velocity(nx, ny, vx, vy, w_s, w_i, rs, ri)
     law = math.isnan(mu_fixed)
-    mu = friction_coefficient(vs, P[P_MUK], P[P_MUS], P[P_VREG]) if law else mu_fixed
+    mu = friction_coefficient(vs, p.mu_kinetic, p.mu_static, p.slip_velocity_reg_m_s) if law else mu_fixed
     fx = fn * (nx - mu * ny)
     fy = fn * (ny + mu * nx)
-    bx, by, kxx, kxy, kyy, qmax = ball_set_force_stiffness(dx, dy, cage, int(P[P_NB]), P[P_KRB], P[P_CLR])
-    k0 = P[P_K0]
+    bx, by, kxx, kxy, kyy, qmax = ball_set_force_stiffness(dx, dy, cage, p.n_balls, p.ball_constant_k_rb, p.radial_clearance_m)
+    k0 = p.race_centering_stiffness_N_m
     bx -= k0 * dx
     by -= k0 * dy
     kxx += k0
@@ -103,7 +103,7 @@ def contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, mu_fixed):
     a22 = b22 + mu * b12
     if law:
         # + fn t (dmu/dv) (dv/dc): v = r . n + const with r = (vy, -vx), dn/dc = (I - n n^T) / rc
-        slope = fn * friction_coefficient_slope(vs, P[P_MUK], P[P_MUS], P[P_VREG]) / rc
+        slope = fn * friction_coefficient_slope(vs, p.mu_kinetic, p.mu_static, p.slip_velocity_reg_m_s) / rc
         rt = vy * nx - vx * ny
         gx, gy = slope * (vy - rt * nx), slope * (-vx - rt * ny)
         a11 -= ny * gx
@@ -116,7 +116,7 @@ def contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, mu_fixed):
 contact_state = _jit(contact_state)
 
 
-def newton_offset(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, mu_fixed, max_iter):
+def newton_offset(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, mu_fixed, max_iter):
     """Newton's method on ``F_contact(u - d) + F_balls(d) = 0`` from ``d = (dx, dy)``.
 
     A backtracking line search on the residual (with a radial clearance only a few balls carry a
@@ -124,8 +124,8 @@ def newton_offset(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, mu_fixed, max_iter)
     residual is not smooth there). Returns ``(dx, dy, iterations)``, ``iterations < 0`` if it
     did not converge.
     """
-    gap = P[P_RI] - P[P_RS]
-    st = contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, mu_fixed)
+    gap = p.race_bore_radius_m - p.shaft_radius_m
+    st = contact_state(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, mu_fixed)
     for it in range(max_iter):
         rx, ry = st[0], st[1]
         j11, j12, j21, j22 = st[9] + st[13], st[10] + st[14], st[11] + st[14], st[12] + st[15]
@@ -135,7 +135,7 @@ def newton_offset(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, mu_fixed, max_iter)
         sx = (j22 * rx - j12 * ry) / det
         sy = (-j21 * rx + j11 * ry) / det
         for _ in range(60):
-            ex, ey = ux - dx - sx, uy - dy - sy
+            ex, ey = px - dx - sx, py - dy - sy
             if math.sqrt(ex * ex + ey * ey) > gap:
                 break
             sx *= 0.5
@@ -145,7 +145,7 @@ def newton_offset(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, mu_fixed, max_iter)
             return dx + sx, dy + sy, it + 1
         r0 = math.sqrt(rx * rx + ry * ry)
         for _ in range(40):
-            trial = contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, dx + sx, dy + sy, mu_fixed)
+            trial = contact_state(px, py, vx, vy, w_s, w_i, cage, p, dx + sx, dy + sy, mu_fixed)
             if math.sqrt(trial[0] ** 2 + trial[1] ** 2) < r0 or step < NEWTON_STEP_TOL_M:
                 break
             sx *= 0.5
@@ -160,10 +160,10 @@ def newton_offset(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, mu_fixed, max_iter)
 newton_offset = _jit(newton_offset)
 
 
-def race_equilibrium(ux, uy, vx, vy, w_s, w_i, cage, P, d0x, d0y):
+def race_equilibrium(px, py, vx, vy, w_s, w_i, cage, p, d0x, d0y):
     """Quasi-static inner race: offset ``d`` from the outer race where contact and ball forces balance.
 
-    ``(ux, uy)``, ``(vx, vy)``: shaft centre minus outer-race centre, position and velocity;
+    ``(px, py)``, ``(vx, vy)``: shaft centre minus outer-race centre, position and velocity;
     ``d0``: warm start. First Newton's method with the friction law in the Jacobian
     (``newton_offset``). Where the slip speed sits on the kink of mu(v) at ``|v| = v_reg`` Newton
     can cycle; then the friction coefficient itself is bracketed: for a fixed ``mu`` the offset
@@ -173,37 +173,37 @@ def race_equilibrium(ux, uy, vx, vy, w_s, w_i, cage, P, d0x, d0y):
     qmax, penetration, iterations)``; ``(fx, fy)`` is the force on the race from the shaft (the
     shaft feels its negative); ``iterations < 0``: no convergence.
     """
-    gap = P[P_RI] - P[P_RS]
-    r = math.sqrt(ux * ux + uy * uy)
+    gap = p.race_bore_radius_m - p.shaft_radius_m
+    r = math.sqrt(px * px + py * py)
     if r <= gap:
         if r > 0.0:
-            nx, ny = ux / r, uy / r
+            nx, ny = px / r, py / r
         else:
             nx, ny = 1.0, 0.0
-        vs = slip_velocity(nx, ny, vx, vy, w_s, w_i, P[P_RS], P[P_RI])
+        vs = slip_velocity(nx, ny, vx, vy, w_s, w_i, p.shaft_radius_m, p.race_bore_radius_m)
         return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, vs, 0.0, r - gap, 0
     dx, dy = d0x, d0y
     # a warm start that leaves no penetration is useless: start from the centred race
-    cx, cy = ux - dx, uy - dy
+    cx, cy = px - dx, py - dy
     if math.sqrt(cx * cx + cy * cy) <= gap:
         dx, dy = 0.0, 0.0
-    ex, ey, its = newton_offset(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, math.nan, NEWTON_LAW_MAX_ITER)
+    ex, ey, its = newton_offset(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, math.nan, NEWTON_LAW_MAX_ITER)
     if its > 0:
-        st = contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, ex, ey, math.nan)
+        st = contact_state(px, py, vx, vy, w_s, w_i, cage, p, ex, ey, math.nan)
         return ex, ey, st[2], st[3], st[4], st[5], st[6], st[7], st[8], its
     total = -its
-    mus = P[P_MUS]
+    mus = p.mu_static
     lo, hi = -mus, mus
     # h at the ends; each evaluation solves d(mu) by Newton with mu held
     h_lo = h_hi = 0.0
     for end in range(2):
         m = lo if end == 0 else hi
-        ex, ey, k = newton_offset(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, m, NEWTON_MAX_ITER)
+        ex, ey, k = newton_offset(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, m, NEWTON_MAX_ITER)
         total += abs(k)
         if k < 0:
             return ex, ey, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -total
-        st = contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, ex, ey, m)
-        hv = m - friction_coefficient(st[6], P[P_MUK], mus, P[P_VREG])
+        st = contact_state(px, py, vx, vy, w_s, w_i, cage, p, ex, ey, m)
+        hv = m - friction_coefficient(st[6], p.mu_kinetic, mus, p.slip_velocity_reg_m_s)
         if end == 0:
             h_lo = hv
         else:
@@ -215,13 +215,13 @@ def race_equilibrium(ux, uy, vx, vy, w_s, w_i, cage, P, d0x, d0y):
             m = 0.5 * (lo + hi)
         else:
             m = hi - h_hi * (hi - lo) / (h_hi - h_lo)
-        ex, ey, k = newton_offset(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy, m, NEWTON_MAX_ITER)
+        ex, ey, k = newton_offset(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, m, NEWTON_MAX_ITER)
         total += abs(k)
         if k < 0:
             return ex, ey, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -total
         dx, dy = ex, ey
-        st = contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, ex, ey, m)
-        hv = m - friction_coefficient(st[6], P[P_MUK], mus, P[P_VREG])
+        st = contact_state(px, py, vx, vy, w_s, w_i, cage, p, ex, ey, m)
+        hv = m - friction_coefficient(st[6], p.mu_kinetic, mus, p.slip_velocity_reg_m_s)
         if abs(hv) < MU_BRACKET_TOL or hi - lo < MU_BRACKET_TOL:
             return ex, ey, st[2], st[3], st[4], m, st[6], st[7], st[8], total
         if hv < 0.0:          # Illinois: halve the stale end's h when the same end is kept twice
@@ -240,7 +240,7 @@ def race_equilibrium(ux, uy, vx, vy, w_s, w_i, cage, P, d0x, d0y):
 race_equilibrium = _jit(race_equilibrium)
 
 
-def race_forces(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy):
+def race_forces(px, py, vx, vy, w_s, w_i, cage, p, dx, dy):
     """Inner race with mass: contact and ball-set forces at its (state) offset ``d``.
 
     ``(vx, vy)``: shaft velocity relative to the inner race (its own translation included, so the
@@ -248,10 +248,10 @@ def race_forces(ux, uy, vx, vy, w_s, w_i, cage, P, dx, dy):
     penetration, bx, by)``: ``(fx, fy)`` the force of the shaft on the race, ``(bx, by)`` the
     ball-set force on the race (with the centring ``k0``).
     """
-    cx, cy = ux - dx, uy - dy
+    cx, cy = px - dx, py - dy
     if cx * cx + cy * cy == 0.0:
         cx = 1e-30
-    st = contact_state(ux, uy, vx, vy, w_s, w_i, cage, P, ux - cx, uy - cy, math.nan)
+    st = contact_state(px, py, vx, vy, w_s, w_i, cage, p, px - cx, py - cy, math.nan)
     return (dx, dy, st[2], st[3], st[4], st[5], st[6], st[7], st[8], st[0] - st[2], st[1] - st[3])
 
 
@@ -259,29 +259,31 @@ race_forces = _jit(race_forces)
 
 
 @nb.njit(cache=True)
-def rhs(t, y, P, phi, kd, dd, G, grav, ux, uy, warm, out, aux):
+def rhs(t, y, p, m, race_guess, out, aux):
     """Right-hand side of the drop equations; fills ``out`` (dy/dt) and ``aux``; returns a status.
 
-    Status 0 ok, 1 a race equilibrium failed to converge (runaway penetration is judged by
+    ``p``: ``KernelParams``; ``m``: ``ModalArrays``; ``race_guess`` (2, 2): the last race offset
+    per bearing (the Newton warm start, updated in place). Status ``RHS_OK``, or
+    ``RHS_NEWTON_FAILED`` if a race equilibrium did not converge (runaway penetration is judged by
     ``integrate`` on accepted steps, from ``aux``).
-    ``phi`` (4, N): modal rows of x1, y1, x2, y2 at the TDB nodes; ``warm`` (2, 2): last race
-    offset per bearing (Newton warm start, updated in place).
     """
-    N = kd.shape[0]
-    iv = N
-    iphi = 2 * N
-    iw = 2 * N + 1
-    iwi = 2 * N + 2
-    icage = 2 * N + 4
-    iout = 2 * N + 6
-    iz = 2 * N + 14
-    iwork = 2 * N + 18
-    irace = 2 * N + 20
-    status = 0
-    race_mass = P[P_RACE_MASS] > 0.5
+    phi, unb_x, unb_y = m.phi, m.unbalance_x, m.unbalance_y
+    N = m.stiffness.shape[0]
+    off = state_offsets(N)
+    iv = off.v
+    iphi = off.phi
+    iw = off.w
+    iwi = off.wi
+    icage = off.cage
+    iout = off.outer
+    iz = off.z
+    iwork = off.wunb
+    irace = off.race
+    status = RHS_OK
+    race_mass = p.race_mass
     w = y[iw]
     torque = 0.0
-    rigid = P[P_RIGID] > 0.5
+    rigid = p.rigid_support
     fsx0 = fsy0 = fsx1 = fsy1 = 0.0   # force on the shaft at TDB1, TDB2 (scalars: no allocation per call)
     wdiss = 0.0
     wfric = 0.0
@@ -306,18 +308,18 @@ def rhs(t, y, P, phi, kd, dd, G, grav, ux, uy, warm, out, aux):
         # contact force passes straight through
         if race_mass:
             dx, dy, fx, fy, fn, mu, vs, qmax, pen, bx, by = race_forces(
-                sx - ox, sy - oy, svx - ovx - y[ir + 2], svy - ovy - y[ir + 3], w, wi, y[icage + b], P,
+                sx - ox, sy - oy, svx - ovx - y[ir + 2], svy - ovy - y[ir + 3], w, wi, y[icage + b], p,
                 y[ir], y[ir + 1])
             it = 0
             tx, ty = -bx, -by
         else:
             dx, dy, fx, fy, fn, mu, vs, qmax, pen, it = race_equilibrium(
-                sx - ox, sy - oy, svx - ovx, svy - ovy, w, wi, y[icage + b], P, warm[b, 0], warm[b, 1])
+                sx - ox, sy - oy, svx - ovx, svy - ovy, w, wi, y[icage + b], p, race_guess[b, 0], race_guess[b, 1])
             if it < 0:
-                status = 1
+                status = RHS_NEWTON_FAILED
             else:
-                warm[b, 0] = dx
-                warm[b, 1] = dy
+                race_guess[b, 0] = dx
+                race_guess[b, 1] = dy
             tx, ty = fx, fy
             bx, by = -fx, -fy
         if b == 0:
@@ -325,24 +327,24 @@ def rhs(t, y, P, phi, kd, dd, G, grav, ux, uy, warm, out, aux):
         else:
             fsx1, fsy1 = -fx, -fy
         ft = mu * fn
-        torque -= P[P_RS] * ft
-        out[iwi + b] = P[P_RI] * ft / P[P_JI]
-        out[icage + b] = P[P_CAGE] * wi
+        torque -= p.shaft_radius_m * ft
+        out[iwi + b] = p.race_bore_radius_m * ft / p.race_inertia_kg_m2
+        out[icage + b] = p.cage_speed_ratio * wi
         wfric += ft * vs
         if rigid:
             out[o] = out[o + 1] = out[o + 2] = out[o + 3] = 0.0
         else:
             out[o] = ovx
             out[o + 1] = ovy
-            out[o + 2] = (tx - P[P_KS] * ox - P[P_CS] * ovx) / P[P_MO]
-            out[o + 3] = (ty - P[P_KS] * oy - P[P_CS] * ovy) / P[P_MO] - P[P_GRAV]
-            wdiss += P[P_CS] * (ovx * ovx + ovy * ovy)
+            out[o + 2] = (tx - p.support_stiffness_N_m * ox - p.support_damping_N_s_m * ovx) / p.outer_race_mass_kg
+            out[o + 3] = (ty - p.support_stiffness_N_m * oy - p.support_damping_N_s_m * ovy) / p.outer_race_mass_kg - p.gravity_m_s2
+            wdiss += p.support_damping_N_s_m * (ovx * ovx + ovy * ovy)
         if race_mass:
             # m_i (o'' + d'') = F_contact + F_balls - m_i g, with d the offset from the outer race
             out[ir] = y[ir + 2]
             out[ir + 1] = y[ir + 3]
-            out[ir + 2] = (fx + bx) / P[P_MI] - out[o + 2]
-            out[ir + 3] = (fy + by) / P[P_MI] - P[P_GRAV] - out[o + 3]
+            out[ir + 2] = (fx + bx) / p.race_mass_kg - out[o + 2]
+            out[ir + 3] = (fy + by) / p.race_mass_kg - p.gravity_m_s2 - out[o + 3]
         else:
             out[ir] = out[ir + 1] = out[ir + 2] = out[ir + 3] = 0.0
         ab = AUX_PER_BEARING * b
@@ -356,9 +358,9 @@ def rhs(t, y, P, phi, kd, dd, G, grav, ux, uy, warm, out, aux):
         aux[ab + A_DY] = dy
         aux[ab + A_PEN] = pen
         aux[ab + A_ITER] = it
-    wdot = torque / P[P_JP]
+    wdot = torque / p.rotor_polar_inertia_kg_m2
     # rotor: M a'' + (D + w G) a' + K a = Phi^T F   (Eq. 1, M = I in modal coordinates)
-    e = P[P_ECC]
+    e = p.eccentricity_m
     cph = math.cos(y[iphi])
     sph = math.sin(y[iphi])
     cu = e * (w * w * cph + wdot * sph)
@@ -366,28 +368,28 @@ def rhs(t, y, P, phi, kd, dd, G, grav, ux, uy, warm, out, aux):
     wunb = 0.0
     for k in range(N):
         out[k] = y[iv + k]
-        wunb += (cu * ux[k] + su * uy[k]) * y[iv + k]
+        wunb += (cu * unb_x[k] + su * unb_y[k]) * y[iv + k]
         gv = 0.0
         for j in range(N):
-            gv += G[k, j] * y[iv + j]
-        f = (grav[k] + cu * ux[k] + su * uy[k]
+            gv += m.G[k, j] * y[iv + j]
+        f = (m.gravity[k] + cu * unb_x[k] + su * unb_y[k]
              + phi[0, k] * fsx0 + phi[1, k] * fsy0 + phi[2, k] * fsx1 + phi[3, k] * fsy1)
-        out[iv + k] = f - dd[k] * y[iv + k] - w * gv - kd[k] * y[k]
-        wdiss += dd[k] * y[iv + k] * y[iv + k]
+        out[iv + k] = f - m.damping[k] * y[iv + k] - w * gv - m.stiffness[k] * y[k]
+        wdiss += m.damping[k] * y[iv + k] * y[iv + k]
     out[iphi] = w
     out[iw] = wdot
     # axial rigid-body DOF (Eqs. 23, 32-34): thrust at the current speed against the bearing face
     thrust_n = 0.0
     fz = 0.0
-    if P[P_AXIAL] > 0.5:
-        thrust_n = P[P_F0] + P[P_F2] * w * w
-        fz = axial_contact_force(y[iz], y[iz + 1], P[P_ZGAP], P[P_KZ], P[P_CZ])
+    if p.axial:
+        thrust_n = p.thrust_f0_N + p.thrust_f2_N_s2 * w * w
+        fz = axial_contact_force(y[iz], y[iz + 1], p.axial_gap_m, p.axial_stiffness_N_m, p.axial_damping_N_s_m)
         out[iz] = y[iz + 1]
-        out[iz + 1] = (thrust_n - fz) / P[P_MTOT]
+        out[iz + 1] = (thrust_n - fz) / p.rotor_mass_kg
         zz = y[iz]
-        if abs(zz) > P[P_ZGAP]:
+        if abs(zz) > p.axial_gap_m:
             # work of the face force beyond its elastic part (damping, or the no-pull clamp)
-            elastic = P[P_KZ] * (zz - math.copysign(P[P_ZGAP], zz))
+            elastic = p.axial_stiffness_N_m * (zz - math.copysign(p.axial_gap_m, zz))
             wdiss += (fz - elastic) * y[iz + 1]
     else:
         out[iz] = 0.0
@@ -413,12 +415,22 @@ _A[5, :5] = [9017 / 3168, -355 / 33, 46732 / 5247, 49 / 176, -5103 / 18656]
 _A[6, :6] = [35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84]
 _E = np.array([71 / 57600, 0.0, -71 / 16695, 71 / 1920, -17253 / 339200, 22 / 525, -1 / 40])
 
-# integrator exit codes: numerical failures (FAIL_*) and physical ends of a drop (STOP_*)
-DONE, BUFFER_FULL, FAIL_NONFINITE, FAIL_STEP, FAIL_NEWTON, STOP_PENETRATION, STOP_AMB = 0, 1, 2, 3, 4, 5, 6
+# step-size control (as scipy's integrate/_ivp/rk.py): h_new = h * SAFETY * err^ERROR_EXPONENT, clipped
+# to [MIN_FACTOR, MAX_FACTOR] after an accepted step and to [REJECT_MIN_FACTOR, REJECT_MAX_FACTOR]
+# after a rejected one (REJECT_NONFINITE_FACTOR if the trial was not finite or a Newton solve failed)
+SAFETY = 0.9
+ERROR_EXPONENT = -0.2                 # -1 / (order of the error estimate + 1)
+MIN_FACTOR = 0.2
+MAX_FACTOR = 5.0
+REJECT_MIN_FACTOR = 0.1
+REJECT_MAX_FACTOR = 0.9
+REJECT_NONFINITE_FACTOR = 0.25
+ERR_TINY = 1e-10                      # below this error the step grows by MAX_FACTOR
+ERR_FAILED = 1e10                     # error assigned to a non-finite trial or a failed Newton solve
 
 
 @nb.njit(cache=True)
-def integrate(y, t, t_end, h, rtol, atol, P, phi, kd, dd, G, grav, ux, uy, warm,
+def integrate(y, t, t_end, h, rtol, atol, p, m, race_guess,
               k1, aux1, rec_t, rec_y, rec_aux, stats, h_min, h_max, CA, CC, CE, phi_amb):
     """Advance ``y`` from ``t`` towards ``t_end`` with error-controlled DOPRI5 steps.
 
@@ -427,8 +439,8 @@ def integrate(y, t, t_end, h, rtol, atol, P, phi, kd, dd, G, grav, ux, uy, warm,
     (an unstable mode below ``atol`` would grow unseen by the error estimate).
     Every accepted step is recorded in ``rec_*`` until the buffers are full. After each accepted
     step the drop ends (``STOP_AMB``) if the shaft has reached the magnetic bearing's air gap
-    ``P_AMB_GAP`` at an AMB node (rows of ``phi_amb``: x, y at AMB1, AMB2), or (``STOP_PENETRATION``)
-    if a shaft/race penetration exceeds the stated limit ``P_MAXPEN``. ``stats`` counts
+    ``p.amb_air_gap_m`` at an AMB node (rows of ``phi_amb``: x, y at AMB1, AMB2), or
+    (``STOP_PENETRATION``) if a shaft/race penetration exceeds the stated limit ``p.max_penetration_m``. ``stats`` counts
     [accepted, rejected, rhs calls, inner-race Newton iterations over all calls]. Returns ``(code, t, h, n_recorded)``.
     """
     n = y.shape[0]
@@ -459,10 +471,10 @@ def integrate(y, t, t_end, h, rtol, atol, P, phi, kd, dd, G, grav, ux, uy, warm,
                 for j in range(s):
                     acc += CA[s, j] * K[j, i]
                 ytmp[i] = y[i] + h * acc
-            st = rhs(t + CC[s] * h, ytmp, P, phi, kd, dd, G, grav, ux, uy, warm, K[s], auxs)
+            st = rhs(t + CC[s] * h, ytmp, p, m, race_guess, K[s], auxs)
             stats[2] += 1
             stats[3] += abs(auxs[A_ITER]) + abs(auxs[AUX_PER_BEARING + A_ITER])
-            if st == 1:
+            if st == RHS_NEWTON_FAILED:
                 newton_bad = True
         # stage 7 evaluated at the 5th-order solution (FSAL)
         err = 0.0
@@ -478,7 +490,7 @@ def integrate(y, t, t_end, h, rtol, atol, P, phi, kd, dd, G, grav, ux, uy, warm,
                 bad = True
         err = math.sqrt(err / n)
         if bad or newton_bad or not math.isfinite(err):
-            err = 1e10
+            err = ERR_FAILED
         if err <= 1.0:
             t = t_end if last else t + h
             for i in range(n):
@@ -492,21 +504,21 @@ def integrate(y, t, t_end, h, rtol, atol, P, phi, kd, dd, G, grav, ux, uy, warm,
             rec_aux[nrec, :] = aux1
             nrec += 1
             reject_streak = 0
-            if aux1[A_PEN] > P[P_MAXPEN] or aux1[AUX_PER_BEARING + A_PEN] > P[P_MAXPEN]:
+            if aux1[A_PEN] > p.max_penetration_m or aux1[AUX_PER_BEARING + A_PEN] > p.max_penetration_m:
                 for i in range(n):
                     k1[i] = K[0, i]
                 return STOP_PENETRATION, t, h, nrec
-            if amb_gap_reached(y, phi_amb, P[P_AMB_GAP]):
+            if amb_gap_reached(y, phi_amb, p.amb_air_gap_m):
                 for i in range(n):
                     k1[i] = K[0, i]
                 return STOP_AMB, t, h, nrec
-            fac = 0.9 * err ** -0.2 if err > 1e-10 else 5.0
-            h *= min(5.0, max(0.2, fac))
+            fac = SAFETY * err ** ERROR_EXPONENT if err > ERR_TINY else MAX_FACTOR
+            h *= min(MAX_FACTOR, max(MIN_FACTOR, fac))
         else:
             stats[1] += 1
             reject_streak += 1
-            fac = 0.9 * err ** -0.2 if err < 1e9 else 0.25
-            h *= max(0.1, min(0.9, fac))
+            fac = SAFETY * err ** ERROR_EXPONENT if err < 0.1 * ERR_FAILED else REJECT_NONFINITE_FACTOR
+            h *= max(REJECT_MIN_FACTOR, min(REJECT_MAX_FACTOR, fac))
             if h < h_min:
                 for i in range(n):
                     k1[i] = K[0, i]
@@ -540,10 +552,10 @@ def tableau():
 
 
 @nb.njit(cache=True)
-def rhs_many(ys, P, phi, kd, dd, G, grav, ux, uy, warm, out, aux):
+def rhs_many(ys, p, m, race_guess, out, aux):
     """Evaluate ``rhs`` at every row of ``ys`` (for timing where the cost goes); returns newton iterations."""
     its = 0.0
     for i in range(ys.shape[0]):
-        rhs(0.0, ys[i], P, phi, kd, dd, G, grav, ux, uy, warm, out, aux)
+        rhs(0.0, ys[i], p, m, race_guess, out, aux)
         its += aux[A_ITER] + aux[AUX_PER_BEARING + A_ITER]
     return its

@@ -24,7 +24,7 @@ import numpy as np
 
 from ..validation import check_int, check_real
 from .kernel import amb_gap_reached, rhs
-from .layout import A_PEN, AUX_PER_BEARING, N_AUX, P_AMB_GAP, P_CAGE, P_MAXPEN, offsets
+from .layout import A_PEN, AUX_PER_BEARING, DONE, FAIL_NONFINITE, N_AUX, STOP_AMB, STOP_PENETRATION, state_offsets
 from .model import build_model
 
 __all__ = ["simulate_lagged"]
@@ -34,21 +34,22 @@ MAX_RECORDED_ROWS = 20000
 
 
 @nb.njit(cache=True)
-def _lagged_loop(y, dt, n_steps, stride, P, phi, kd, dd, G, grav, ux, uy, warm, phi_amb,
-                 off_v, off_w, off_wi, off_cage, off_outer, off_z, off_work, off_race,
-                 rec_t, rec_y, rec_aux, peak):
+def _lagged_loop(y, dt, n_steps, stride, p, m, race_guess, phi_amb, off, rec_t, rec_y, rec_aux, peak):
     """Symplectic-Euler steps of ``kernel.rhs``; returns ``(code, steps done, rows recorded)``.
 
-    code 0 done, 1 non-finite state, 5 the stated penetration limit, 6 the AMB air gap reached.
+    code ``DONE``, ``FAIL_NONFINITE``, ``STOP_PENETRATION`` (the stated limit) or ``STOP_AMB``
+    (the AMB air gap reached); ``off``: ``layout.StateOffsets``.
     """
     n = y.shape[0]
-    N = kd.shape[0]
+    N = m.stiffness.shape[0]
+    off_v, off_w, off_wi, off_cage, off_outer = off.v, off.w, off.wi, off.cage, off.outer
+    off_z, off_work, off_race = off.z, off.wfric, off.race
     out = np.zeros(n)
     aux = np.zeros(rec_aux.shape[1])
     nrec = 0
     for step in range(n_steps):
         t = step * dt
-        rhs(t, y, P, phi, kd, dd, G, grav, ux, uy, warm, out, aux)   # forces of step n
+        rhs(t, y, p, m, race_guess, out, aux)   # forces of step n
         for b in range(2):
             if aux[AUX_PER_BEARING * b] > peak[b]:
                 peak[b] = aux[AUX_PER_BEARING * b]
@@ -70,7 +71,7 @@ def _lagged_loop(y, dt, n_steps, stride, P, phi, kd, dd, G, grav, ux, uy, warm, 
             y[k] += dt * y[off_v + k]
         y[off_w - 1] += dt * y[off_w]                       # spin angle
         for b in range(2):
-            y[off_cage + b] += dt * P[P_CAGE] * y[off_wi + b]
+            y[off_cage + b] += dt * p.cage_speed_ratio * y[off_wi + b]
             o = off_outer + 4 * b
             y[o] += dt * y[o + 2]
             y[o + 1] += dt * y[o + 3]
@@ -84,22 +85,22 @@ def _lagged_loop(y, dt, n_steps, stride, P, phi, kd, dd, G, grav, ux, uy, warm, 
         for i in range(n):
             if not math.isfinite(y[i]):
                 finite = False
-        code = 0
+        code = DONE
         if not finite:
-            code = 1
-        elif aux[A_PEN] > P[P_MAXPEN] or aux[AUX_PER_BEARING + A_PEN] > P[P_MAXPEN]:
-            code = 5
-        elif amb_gap_reached(y, phi_amb, P[P_AMB_GAP]):
-            code = 6
-        if (step + 1) % stride == 0 or code != 0 or step == n_steps - 1:
+            code = FAIL_NONFINITE
+        elif aux[A_PEN] > p.max_penetration_m or aux[AUX_PER_BEARING + A_PEN] > p.max_penetration_m:
+            code = STOP_PENETRATION
+        elif amb_gap_reached(y, phi_amb, p.amb_air_gap_m):
+            code = STOP_AMB
+        if (step + 1) % stride == 0 or code != DONE or step == n_steps - 1:
             if nrec < rec_t.shape[0]:
                 rec_t[nrec] = t + dt
                 rec_y[nrec, :] = y
                 rec_aux[nrec, :] = aux
                 nrec += 1
-        if code != 0:
+        if code != DONE:
             return code, step + 1, nrec
-    return 0, n_steps, nrec
+    return DONE, n_steps, nrec
 
 
 def simulate_lagged(case, dt_s: float, max_steps: int = 50_000_000):
@@ -115,7 +116,6 @@ def simulate_lagged(case, dt_s: float, max_steps: int = 50_000_000):
     n_steps = int(round(case.t_end_s / dt))
     check_int("simulate_lagged", "steps (t_end_s / dt_s)", n_steps, 1, max_steps)
     model = build_model(case)
-    off = offsets(model.n_modal)
     y = model.y0.copy()
     stride = max(1, n_steps // MAX_RECORDED_ROWS)
     rows = n_steps // stride + 2
@@ -123,22 +123,19 @@ def simulate_lagged(case, dt_s: float, max_steps: int = 50_000_000):
     peak = np.zeros(2)
     wall = time.perf_counter()
     code, done, nrec = _lagged_loop(
-        y, dt, n_steps, stride, model.P, model.phi, model.kd, model.dd, model.G, model.grav, model.ux,
-        model.uy, np.zeros((2, 2)), model.phi_amb, off["v"], off["w"], off["wi"], off["cage"], off["outer"],
-        off["z"], off["wfric"], off["race"], rec_t, rec_y, rec_aux, peak)
+        y, dt, n_steps, stride, model.params, model.modal, np.zeros((2, 2)), model.phi_amb,
+        state_offsets(model.n_modal), rec_t, rec_y, rec_aux, peak)
     t = np.concatenate([[0.0], rec_t[:nrec]])
     ys = np.concatenate([model.y0[None, :], rec_y[:nrec]])
     aux = np.concatenate([np.zeros((1, N_AUX)), rec_aux[:nrec]])
     stats = np.array([done, 0, done, 0])
-    if code == 1:
+    if code == FAIL_NONFINITE:
         stopped = f"the fixed-step lagged scheme blew up (non-finite state) at t = {t[-1] * 1e3:.3f} ms with dt = {dt:g} s"
-    elif code in (5, 6):
-        from . import kernel
-        stopped = _stop_sentence(kernel.STOP_AMB if code == 6 else kernel.STOP_PENETRATION, case, model,
-                                 ys[-1], aux[-1], t[-1])
+    elif code in (STOP_AMB, STOP_PENETRATION):
+        stopped = _stop_sentence(code, case, model, ys[-1], aux[-1], t[-1])
     else:
         stopped = None
-    if code == 1:                       # keep the finite part of the history
+    if code == FAIL_NONFINITE:          # keep the finite part of the history
         keep = np.all(np.isfinite(ys), axis=1) & np.all(np.isfinite(aux), axis=1)
         t, ys, aux = t[keep], ys[keep], aux[keep]
     res = _assemble(case, model, t, ys, aux, stats, time.perf_counter() - wall, stopped=stopped)

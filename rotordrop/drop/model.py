@@ -2,7 +2,7 @@
 
 Everything the kernel needs is computed here once per case (FE assembly, modal reduction, the
 ball-set constant of Eqs. 15-18, the support of Eqs. 21-22, the thrust law of Eqs. 23-31) and
-handed to the kernel as plain arrays.
+handed to the kernel as two named records (``layout.KernelParams``, ``layout.ModalArrays``).
 """
 from __future__ import annotations
 
@@ -13,25 +13,17 @@ import numpy as np
 
 from .. import bearing, fe, support, thrust
 from ..params import GRAVITY_M_S2  # re-exported: the tests import it from here
-from .layout import (N_PARAMS, P_CAGE, P_CLR, P_CS, P_CZ, P_E, P_ECC, P_F0, P_F2, P_GRAV, P_JI,
-                     P_JP, P_KRB, P_KS, P_KZ, P_L, P_MAXPEN, P_MO, P_MTOT, P_MUK, P_MUS, P_NB,
-                     P_RI, P_RIGID, P_RS, P_VREG, P_ZGAP, P_AXIAL, P_K0, P_AMB_GAP, P_RACE_MASS, P_MI,
-                     n_states, offsets)
+from .layout import KernelParams, ModalArrays, n_states, offsets
 
 
 @dataclass(frozen=True)
 class DropModel:
-    """Arrays of one case. ``phi`` rows: x1, y1, x2, y2 at the TDB nodes (modal -> physical);
-    ``phi_amb`` the same at the AMB nodes."""
-    P: np.ndarray
-    phi: np.ndarray
+    """Arrays of one case: ``params`` (``KernelParams``) and ``modal`` (``ModalArrays``: ``phi``
+    rows x1, y1, x2, y2 at the TDB nodes, modal -> physical), ``phi_amb`` the same at the AMB
+    nodes, tolerances ``atol`` and the initial state ``y0``."""
+    params: KernelParams
+    modal: ModalArrays
     phi_amb: np.ndarray
-    kd: np.ndarray
-    dd: np.ndarray
-    G: np.ndarray
-    grav: np.ndarray
-    ux: np.ndarray
-    uy: np.ndarray
     atol: np.ndarray
     y0: np.ndarray
     basis: object
@@ -40,7 +32,11 @@ class DropModel:
 
     @property
     def n_modal(self) -> int:
-        return self.kd.shape[0]
+        return self.modal.stiffness.shape[0]
+
+    @property
+    def phi(self) -> np.ndarray:
+        return self.modal.phi
 
 
 def _translation_field(rotor, direction: str) -> np.ndarray:
@@ -59,56 +55,71 @@ def build_model(case) -> DropModel:
     N = basis.phi.shape[1]
     phi = np.vstack([basis.phi[rotor.dof(node, d)] for node in m.rotor.tdb_nodes for d in ("x", "y")])
     phi_amb = np.vstack([basis.phi[rotor.dof(node, d)] for node in m.rotor.amb_nodes for d in ("x", "y")])
-    kd = np.ascontiguousarray(np.diag(basis.K)).copy()
-    dd = np.ascontiguousarray(np.diag(fe.modal_damping(basis, case.modal_damping_ratio))).copy()
+    stiffness = np.ascontiguousarray(np.diag(basis.K)).copy()                   # omega_k^2
+    damping = np.ascontiguousarray(np.diag(fe.modal_damping(basis, case.modal_damping_ratio))).copy()
     G = np.ascontiguousarray(basis.G) if case.gyroscopic else np.zeros((N, N))
     Mtx = rotor.M @ _translation_field(rotor, "x")
     Mty = rotor.M @ _translation_field(rotor, "y")
-    ux = basis.phi.T @ Mtx        # modal unbalance per unit e * acceleration
-    uy = basis.phi.T @ Mty
-    grav = -GRAVITY_M_S2 * uy
-    b = m.bearing
+    unbalance_x = basis.phi.T @ Mtx        # modal unbalance per unit e * acceleration
+    unbalance_y = basis.phi.T @ Mty
+    gravity = -GRAVITY_M_S2 * unbalance_y
+    br = m.bearing
     sup = support.resolve_support(m, case.support)
-    alpha = math.radians(b.contact_angle_deg)
-    P = np.zeros(N_PARAMS)
-    P[P_RS] = m.rotor.shaft_radius_at_tdb_m
-    P[P_RI] = P[P_RS] + case.air_gap_m
-    P[P_E] = m.contact.E_Pa
-    P[P_L] = m.contact.contact_length_m
-    P[P_MUK] = case.mu_kinetic
-    P[P_MUS] = case.mu_static
-    P[P_VREG] = case.slip_velocity_reg_m_s
-    P[P_KRB] = bearing.ball_set_stiffness_constant(b)
-    P[P_CLR] = case.radial_clearance_m
-    P[P_NB] = b.n_balls
-    P[P_JP] = rotor.polar_inertia_kg_m2
-    P[P_JI] = b.inner_race_inertia_kg_m2
-    P[P_ECC] = case.eccentricity_m
-    P[P_RIGID] = 1.0 if sup.rigid else 0.0
-    P[P_MO] = 1.0 if sup.rigid else sup.moving_mass_kg
-    P[P_KS] = 0.0 if sup.rigid else sup.stiffness_N_m
-    P[P_CS] = 0.0 if sup.rigid else sup.damping_N_s_m
-    P[P_GRAV] = GRAVITY_M_S2
+    alpha = math.radians(br.contact_angle_deg)
     th = m.thrust
-    P[P_F0], P[P_F2] = thrust.thrust_coefficients(th)
-    P[P_ZGAP] = th.axial_gap_m
-    P[P_KZ] = thrust.axial_contact_stiffness(m.material.E, m.material.nu,
-                                             th.axial_contact_inner_radius_m, th.axial_contact_outer_radius_m)
-    P[P_CZ] = th.axial_damping_N_s_m
-    P[P_MTOT] = rotor.mass_kg
-    P[P_AXIAL] = 1.0 if case.axial else 0.0
-    P[P_CAGE] = bearing.cage_speed(1.0, 0.0, b.ball_diameter_m, b.pitch_diameter_m, alpha)  # per unit race speed
-    P[P_MAXPEN] = math.inf if case.max_penetration_m is None else case.max_penetration_m
-    P[P_K0] = b.race_centering_stiffness_N_m
-    P[P_AMB_GAP] = case.amb_air_gap_m
-    P[P_RACE_MASS] = 1.0 if case.race_mass else 0.0
-    P[P_MI] = b.inner_race_mass_kg
-    y0, atol = initial_state(case, N, P, rotor)
-    return DropModel(P=P, phi=np.ascontiguousarray(phi), phi_amb=np.ascontiguousarray(phi_amb), kd=kd, dd=dd, G=G, grav=grav, ux=ux, uy=uy,
-                     atol=atol, y0=y0, basis=basis, rotor=rotor, support=sup)
+    f0, f2 = thrust.thrust_coefficients(th)
+    shaft_radius = m.rotor.shaft_radius_at_tdb_m
+    params = KernelParams(
+        shaft_radius_m=shaft_radius,
+        race_bore_radius_m=shaft_radius + case.air_gap_m,
+        E_Pa=m.contact.E_Pa,
+        contact_length_m=m.contact.contact_length_m,
+        mu_kinetic=case.mu_kinetic,
+        mu_static=case.mu_static,
+        slip_velocity_reg_m_s=case.slip_velocity_reg_m_s,
+        ball_constant_k_rb=bearing.ball_set_stiffness_constant(br),
+        radial_clearance_m=case.radial_clearance_m,
+        n_balls=int(br.n_balls),
+        rotor_polar_inertia_kg_m2=rotor.polar_inertia_kg_m2,
+        race_inertia_kg_m2=br.inner_race_inertia_kg_m2,
+        eccentricity_m=case.eccentricity_m,
+        outer_race_mass_kg=1.0 if sup.rigid else sup.moving_mass_kg,
+        support_stiffness_N_m=0.0 if sup.rigid else sup.stiffness_N_m,
+        support_damping_N_s_m=0.0 if sup.rigid else sup.damping_N_s_m,
+        rigid_support=bool(sup.rigid),
+        gravity_m_s2=GRAVITY_M_S2,
+        thrust_f0_N=f0,
+        thrust_f2_N_s2=f2,
+        axial_gap_m=th.axial_gap_m,
+        axial_stiffness_N_m=thrust.axial_contact_stiffness(m.material.E, m.material.nu,
+                                                            th.axial_contact_inner_radius_m,
+                                                            th.axial_contact_outer_radius_m),
+        axial_damping_N_s_m=th.axial_damping_N_s_m,
+        rotor_mass_kg=rotor.mass_kg,
+        axial=bool(case.axial),
+        cage_speed_ratio=bearing.cage_speed(1.0, 0.0, br.ball_diameter_m, br.pitch_diameter_m, alpha),
+        max_penetration_m=math.inf if case.max_penetration_m is None else case.max_penetration_m,
+        race_centering_stiffness_N_m=br.race_centering_stiffness_N_m,
+        amb_air_gap_m=case.amb_air_gap_m,
+        race_mass=bool(case.race_mass),
+        race_mass_kg=br.inner_race_mass_kg,
+    )
+    params = _kernel_types(params)
+    modal = ModalArrays(phi=np.ascontiguousarray(phi), stiffness=stiffness, damping=damping, G=G,
+                        gravity=gravity, unbalance_x=unbalance_x, unbalance_y=unbalance_y)
+    y0, atol = initial_state(case, N, params, rotor)
+    return DropModel(params=params, modal=modal, phi_amb=np.ascontiguousarray(phi_amb), atol=atol, y0=y0,
+                     basis=basis, rotor=rotor, support=sup)
 
 
-def initial_state(case, N, P, rotor):
+def _kernel_types(p: KernelParams) -> KernelParams:
+    """Every field as the kernel's type (float, but ``n_balls`` int and the switches bool): one
+    numba signature, whatever numeric types the case carried."""
+    return KernelParams(*(v if isinstance(v, bool) or name == "n_balls" else float(v)
+                          for name, v in zip(p._fields, p)))
+
+
+def initial_state(case, N, p, rotor):
     """Levitated at the bearing centres, undeformed, spinning; races at rest; outer races static.
 
     Tolerances: displacements ``atol_m`` scaled to modal units; velocities ``atol_m`` times a
@@ -118,12 +129,13 @@ def initial_state(case, N, P, rotor):
     y = np.zeros(n_states(N))
     y[off["phi"]] = case.drop_phase_rad
     y[off["w"]] = case.omega0_rad_s
-    if P[P_RIGID] < 0.5:
+    if not p.rigid_support:
         for b in range(2):
-            y[off["outer"] + 4 * b + 1] = -(P[P_MO] + P[P_MI] * P[P_RACE_MASS]) * P[P_GRAV] / P[P_KS]
+            y[off["outer"] + 4 * b + 1] = (-(p.outer_race_mass_kg + p.race_mass_kg * float(p.race_mass))
+                                           * p.gravity_m_s2 / p.support_stiffness_N_m)
     if case.race_mass:
         # each inner race rests on its balls under its own weight
-        sag = bearing.static_deflection(case.machine.bearing, P[P_MI] * P[P_GRAV], k_rb=P[P_KRB])[1]
+        sag = bearing.static_deflection(case.machine.bearing, p.race_mass_kg * p.gravity_m_s2, k_rb=p.ball_constant_k_rb)[1]
         for b in range(2):
             y[off["race"] + 4 * b + 1] = sag
     atol = np.empty_like(y)

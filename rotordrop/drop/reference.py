@@ -14,10 +14,8 @@ import numpy as np
 
 from .. import contact, thrust
 from .kernel import NEWTON_STEP_TOL_M
-from .layout import (A_FN, A_FT, A_FZ, A_QMAX, A_THRUST, A_VSLIP, A_WDOT, A_DX, A_DY, A_PEN, A_FX,
-                     A_FY, AUX_PER_BEARING, N_AUX, P_AXIAL, P_CAGE, P_CLR, P_CS, P_CZ, P_E, P_ECC,
-                     P_F0, P_F2, P_GRAV, P_JI, P_JP, P_KRB, P_KS, P_KZ, P_L, P_MO, P_MTOT, P_MUK,
-                     P_MUS, P_NB, P_RI, P_RIGID, P_RS, P_VREG, P_ZGAP, P_K0, offsets)
+from .layout import (A_DX, A_DY, A_FN, A_FT, A_FX, A_FY, A_FZ, A_PEN, A_QMAX, A_THRUST, A_VSLIP, A_WDOT,
+                     AUX_PER_BEARING, N_AUX, offsets)
 
 
 class NumpyDropRHS:
@@ -27,42 +25,42 @@ class NumpyDropRHS:
         self.m = model
         self.N = model.n_modal
         self.off = offsets(self.N)
-        P = model.P
-        nb = int(P[P_NB])
+        P = model.params
+        nb = P.n_balls
         self.ball_phase = 2.0 * np.pi * np.arange(nb) / nb
         self.warm = np.zeros((2, 2))
         self.aux = np.zeros(N_AUX)
 
     def balls(self, d, cage):
-        P = self.m.P
+        P = self.m.params
         th = cage + self.ball_phase
         e = np.stack([np.cos(th), np.sin(th)])            # (2, Z)
-        delta = d @ e - 0.5 * P[P_CLR]
+        delta = d @ e - 0.5 * P.radial_clearance_m
         loaded = delta > 0
         dl = np.where(loaded, delta, 0.0)
-        q = P[P_KRB] * dl ** 1.5
+        q = P.ball_constant_k_rb * dl ** 1.5
         force = -(e * q).sum(axis=1)
-        kq = 1.5 * P[P_KRB] * np.sqrt(dl)
+        kq = 1.5 * P.ball_constant_k_rb * np.sqrt(dl)
         stiff = (e * kq) @ e.T
         return force, stiff, q.max(initial=0.0)
 
     def contact(self, u, uv, w, wi, cage, d):
         """Residual, contact force on the race and Jacobians at offset d."""
-        P = self.m.P
-        rs, ri = P[P_RS], P[P_RI]
+        P = self.m.params
+        rs, ri = P.shaft_radius_m, P.race_bore_radius_m
         gap = ri - rs
         c = u - d
         rc = np.linalg.norm(c)
         n = c / rc
         pen = rc - gap
-        fn = contact.normal_force(pen, P[P_E], P[P_L], gap)
-        dfn = contact.normal_force_derivative(pen, P[P_E], P[P_L], gap)
+        fn = contact.normal_force(pen, P.E_Pa, P.contact_length_m, gap)
+        dfn = contact.normal_force_derivative(pen, P.E_Pa, P.contact_length_m, gap)
         vs = contact.slip_velocity(n[0], n[1], uv[0], uv[1], w, wi, rs, ri)
-        mu = contact.friction_coefficient(vs, P[P_MUK], P[P_MUS], P[P_VREG])
+        mu = contact.friction_coefficient(vs, P.mu_kinetic, P.mu_static, P.slip_velocity_reg_m_s)
         f = fn * (np.eye(2) + mu * self.ROT) @ n
         fb, kb, qmax = self.balls(d, cage)
-        fb = fb - P[P_K0] * d               # centring of the race in its clearance
-        kb = kb + P[P_K0] * np.eye(2)
+        fb = fb - P.race_centering_stiffness_N_m * d               # centring of the race in its clearance
+        kb = kb + P.race_centering_stiffness_N_m * np.eye(2)
         A = (np.eye(2) + mu * self.ROT) @ (dfn * np.outer(n, n) + fn / rc * (np.eye(2) - np.outer(n, n)))
         return f + fb, f, fn, mu, vs, qmax, pen, A, kb
 
@@ -70,8 +68,8 @@ class NumpyDropRHS:
 
     def race(self, u, uv, w, wi, cage, d0):
         """Solve F_contact(u - d) + F_balls(d) = 0 for the inner-race offset d."""
-        P = self.m.P
-        rs, ri = P[P_RS], P[P_RI]
+        P = self.m.params
+        rs, ri = P.shaft_radius_m, P.race_bore_radius_m
         gap = ri - rs
         r = np.linalg.norm(u)
         n = u / r if r > 0 else np.array([1.0, 0.0])
@@ -99,10 +97,10 @@ class NumpyDropRHS:
         raise RuntimeError("reference inner-race equilibrium did not converge")
 
     def __call__(self, t, y):
-        m, P, N, off = self.m, self.m.P, self.N, self.off
+        m, P, N, off = self.m, self.m.params, self.N, self.off
         a, v = y[:N], y[N:2 * N]
         w = y[off["w"]]
-        rigid = P[P_RIGID] > 0.5
+        rigid = P.rigid_support
         dy = np.zeros_like(y)
         pos = m.phi @ a
         vel = m.phi @ v
@@ -120,42 +118,42 @@ class NumpyDropRHS:
             self.warm[b] = d
             f_shaft[2 * b:2 * b + 2] = -f
             ft = mu * fn
-            torque -= P[P_RS] * ft
-            dy[off["wi"] + b] = P[P_RI] * ft / P[P_JI]
-            dy[off["cage"] + b] = P[P_CAGE] * wi
+            torque -= P.shaft_radius_m * ft
+            dy[off["wi"] + b] = P.race_bore_radius_m * ft / P.race_inertia_kg_m2
+            dy[off["cage"] + b] = P.cage_speed_ratio * wi
             wfric += ft * vs
             if not rigid:
                 dy[o:o + 2] = ov
-                acc = (f - P[P_KS] * op - P[P_CS] * ov) / P[P_MO]
-                acc[1] -= P[P_GRAV]
+                acc = (f - P.support_stiffness_N_m * op - P.support_damping_N_s_m * ov) / P.outer_race_mass_kg
+                acc[1] -= P.gravity_m_s2
                 dy[o + 2:o + 4] = acc
-                wdiss += P[P_CS] * ov @ ov
+                wdiss += P.support_damping_N_s_m * ov @ ov
             ab = AUX_PER_BEARING * b
             self.aux[ab + A_FN], self.aux[ab + A_FT], self.aux[ab + A_VSLIP] = fn, ft, vs
             self.aux[ab + A_QMAX], self.aux[ab + A_FX], self.aux[ab + A_FY] = qmax, -f[0], -f[1]
             self.aux[ab + A_DX], self.aux[ab + A_DY], self.aux[ab + A_PEN] = d[0], d[1], pen
-        wdot = torque / P[P_JP]
+        wdot = torque / P.rotor_polar_inertia_kg_m2
         phase = y[off["phi"]]
-        e = P[P_ECC]
-        unb = (e * (w * w * math.cos(phase) + wdot * math.sin(phase)) * m.ux
-               + e * (w * w * math.sin(phase) - wdot * math.cos(phase)) * m.uy)
-        force = m.grav + unb + m.phi.T @ f_shaft
+        e = P.eccentricity_m
+        unb = (e * (w * w * math.cos(phase) + wdot * math.sin(phase)) * m.modal.unbalance_x
+               + e * (w * w * math.sin(phase) - wdot * math.cos(phase)) * m.modal.unbalance_y)
+        force = m.modal.gravity + unb + m.phi.T @ f_shaft
         dy[off["wunb"]] = unb @ v
         dy[:N] = v
-        dy[N:2 * N] = force - m.dd * v - w * (m.G @ v) - m.kd * a
-        wdiss += np.sum(m.dd * v * v)
+        dy[N:2 * N] = force - m.modal.damping * v - w * (m.modal.G @ v) - m.modal.stiffness * a
+        wdiss += np.sum(m.modal.damping * v * v)
         dy[off["phi"]] = w
         dy[off["w"]] = wdot
         fz = thrust_n = 0.0
-        if P[P_AXIAL] > 0.5:
+        if P.axial:
             z, vz = y[off["z"]], y[off["vz"]]
-            thrust_n = P[P_F0] + P[P_F2] * w * w
-            fz = thrust.axial_contact_force(z, vz, P[P_ZGAP], P[P_KZ], P[P_CZ])
+            thrust_n = P.thrust_f0_N + P.thrust_f2_N_s2 * w * w
+            fz = thrust.axial_contact_force(z, vz, P.axial_gap_m, P.axial_stiffness_N_m, P.axial_damping_N_s_m)
             dy[off["z"]] = vz
-            dy[off["vz"]] = (thrust_n - fz) / P[P_MTOT]
-            if abs(z) > P[P_ZGAP]:
-                wdiss += (fz - P[P_KZ] * (z - math.copysign(P[P_ZGAP], z))) * vz
-        dy[off["wthr"]] = thrust_n * y[off["vz"]] if P[P_AXIAL] > 0.5 else 0.0
+            dy[off["vz"]] = (thrust_n - fz) / P.rotor_mass_kg
+            if abs(z) > P.axial_gap_m:
+                wdiss += (fz - P.axial_stiffness_N_m * (z - math.copysign(P.axial_gap_m, z))) * vz
+        dy[off["wthr"]] = thrust_n * y[off["vz"]] if P.axial else 0.0
         dy[off["wfric"]] = wfric
         dy[off["wdamp"]] = wdiss
         self.aux[A_FZ], self.aux[A_WDOT], self.aux[A_THRUST] = fz, wdot, thrust_n

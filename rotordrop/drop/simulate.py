@@ -18,11 +18,10 @@ import numpy as np
 from .case import DropCase
 from .energy import energy_budget
 from .layout import (A_DX, A_DY, A_FN, A_FT, A_FZ, A_PEN, A_QMAX, A_THRUST, A_VSLIP, AUX_PER_BEARING,
-                     N_AUX, offsets)
+                     BUFFER_FULL, DONE, FAILURE_REASONS, N_AUX, STOP_AMB, STOP_PENETRATION, offsets)
 from .model import build_model
 from .result import DropResult, SimulationError
 
-_FAILURES = {2: "non-finite state", 3: "step size underflow", 4: "inner-race equilibrium did not converge"}
 H_MIN_S = 1e-12
 BUFFER_ROWS = 4000          # a flush (and progress update) every 4000 accepted steps
 
@@ -45,7 +44,7 @@ def stable_step_limit(model, omega_rad_s: float) -> float:
 
     The gyroscopic split at spin ``omega`` raises a forward whirl by at most ``omega * max|G|``.
     """
-    w_max = float(np.sqrt(np.max(model.kd))) + omega_rad_s * float(np.max(np.abs(model.G)))
+    w_max = float(np.sqrt(np.max(model.modal.stiffness))) + omega_rad_s * float(np.max(np.abs(model.modal.G)))
     return STABILITY_FACTOR / max(w_max, 1.0)
 
 
@@ -78,10 +77,10 @@ def integrate_history(case, model, progress=False, chunks=1) -> tuple:
     t_wall = time.perf_counter()
     y = model.y0.copy()
     n = y.size
-    warm = np.zeros((2, 2))
+    race_guess = np.zeros((2, 2))
     k1 = np.zeros(n)
     aux1 = np.zeros(N_AUX)
-    args = (model.P, model.phi, model.kd, model.dd, model.G, model.grav, model.ux, model.uy, warm)
+    args = (model.params, model.modal, race_guess)
     kernel.rhs(0.0, y, *args, k1, aux1)
     A, C, E = kernel.tableau()
     stats = np.zeros(4)
@@ -113,10 +112,10 @@ def integrate_history(case, model, progress=False, chunks=1) -> tuple:
                 if bar is not None:
                     bar.update(t_new - t)
                 t = t_new
-                if code in (kernel.STOP_AMB, kernel.STOP_PENETRATION):
+                if code in (STOP_AMB, STOP_PENETRATION):
                     return (*history(), _stop_sentence(code, case, model, y, aux1, t))
-                if code not in (kernel.DONE, kernel.BUFFER_FULL):
-                    raise SimulationError(t, f"{_FAILURES[code]} (step {h:.3g} s)", _assemble(case, model, *history()))
+                if code not in (DONE, BUFFER_FULL):
+                    raise SimulationError(t, f"{FAILURE_REASONS[code]} (step {h:.3g} s)", _assemble(case, model, *history()))
     finally:
         if bar is not None:
             bar.close()
@@ -125,9 +124,8 @@ def integrate_history(case, model, progress=False, chunks=1) -> tuple:
 
 def _stop_sentence(code, case, model, y, aux, t) -> str:
     """Which physical limit ended the drop, where and when."""
-    from . import kernel
     m = case.machine.rotor
-    if code == kernel.STOP_AMB:
+    if code == STOP_AMB:
         xy = (model.phi_amb @ y[:model.n_modal]).reshape(2, 2)
         b = int(np.argmax(np.hypot(xy[:, 0], xy[:, 1])))
         node = m.amb_nodes[b]
