@@ -26,6 +26,10 @@ from ..validation import check_choice, check_int, check_keys, check_real
 
 __all__ = ["DropCase", "load_case", "DEFAULT_MODES_PER_PLANE"]
 
+#: the integrators ``simulate`` offers (``DropCase.integrator``) and their default ``rtol``
+INTEGRATORS = ("lawson", "dopri5")
+DEFAULT_RTOL = {"lawson": 1e-6, "dopri5": 1e-5}
+
 #: modes per bending plane when ``n_modes`` is None: every planar free-free mode below
 #: ``fe.DEFAULT_CUTOFF_HZ`` (5 kHz; 7 modes for the paper rotor). Convergence: notebooks 01, 06.
 DEFAULT_MODES_PER_PLANE = None
@@ -63,8 +67,11 @@ class DropCase:
         Angle of the unbalance (mass-centre offset) from +x at t = 0.
     n_modes : int, optional
         Modes kept per plane (rigid-body modes included); default: every mode below 5 kHz.
-    rtol : float
-        Relative tolerance of the adaptive integrator.
+    rtol : float, optional
+        Relative tolerance of the adaptive integrator; default ``DEFAULT_RTOL[integrator]``
+        (1e-6 for "lawson", 1e-5 for "dopri5": the two then give the impact peaks to ~0.1 % of a
+        100x tighter run; the Lawson steps are set by the error estimate, DOPRI5's by its
+        stability limit, which makes it more accurate than its tolerance).
     atol_m : float
         Absolute displacement tolerance; velocity tolerances are scaled from it.
     gyroscopic : bool
@@ -86,6 +93,14 @@ class DropCase:
     race_mass : bool
         Give the inner races their mass back (translation as states, ``bearing.inner_race_mass_kg``)
         instead of the quasi-static massless race; about 5-10x the steps, for checks.
+    integrator : str
+        "lawson" (default): Dormand-Prince 5(4) with the linear modal part carried exactly
+        (``drop.lawson``), the step set by contact, friction and gyroscopics only; "dopri5": the
+        explicit Dormand-Prince 5(4) on the whole system, its step held below the stiffest kept
+        mode's stability limit (the engine before the Lawson scheme, kept for comparison).
+    record_every : int
+        Record every k-th accepted step (``integrator="lawson"`` only); a step where a contact
+        opens or closes, or a contact force reaches a new maximum, is always recorded.
     """
     machine: Machine | None = None
     support: str = "rigid"
@@ -100,7 +115,7 @@ class DropCase:
     radial_clearance_m: float | None = None
     drop_phase_rad: float = 0.0
     n_modes: int | None = DEFAULT_MODES_PER_PLANE
-    rtol: float = 1e-5
+    rtol: float | None = None
     atol_m: float = 1e-10
     gyroscopic: bool = True
     axial: bool = True
@@ -108,6 +123,8 @@ class DropCase:
     max_penetration_m: float | None = None
     amb_air_gap_m: float | None = None
     race_mass: bool = False
+    integrator: str = "lawson"
+    record_every: int = 1
 
     def __post_init__(self):
         o = "DropCase"
@@ -154,6 +171,9 @@ class DropCase:
         check_real(o, "drop_phase_rad", self.drop_phase_rad, -1e3, 1e3)
         if self.n_modes is not None:
             check_int(o, "n_modes", self.n_modes, 2, 20)
+        check_choice(o, "integrator", self.integrator, INTEGRATORS)
+        if self.rtol is None:
+            object.__setattr__(self, "rtol", DEFAULT_RTOL[self.integrator])
         check_real(o, "rtol", self.rtol, 0.0, 1e-2, lo_open=True)
         check_real(o, "atol_m", self.atol_m, 0.0, 1e-6, lo_open=True)
         if self.max_penetration_m is not None:
@@ -163,6 +183,10 @@ class DropCase:
         for name in ("gyroscopic", "axial", "residual_flexibility", "race_mass"):
             if not isinstance(getattr(self, name), bool):
                 raise ValueError(f"{o}.{name} = {getattr(self, name)!r} must be true or false")
+        check_int(o, "record_every", self.record_every, 1, 10_000)
+        if self.record_every != 1 and self.integrator != "lawson":
+            raise ValueError(f"{o}.record_every = {self.record_every!r} needs integrator='lawson' "
+                             f"(integrator={self.integrator!r} records every step)")
         check_static_sag(m, self.support, self.air_gap_m)
 
     def replace(self, **changes) -> "DropCase":

@@ -267,6 +267,18 @@ def rhs(t, y, p, m, race_guess, out, aux):
     ``RHS_NEWTON_FAILED`` if a race equilibrium did not converge (runaway penetration is judged by
     ``integrate`` on accepted steps, from ``aux``).
     """
+    return rhs_split(t, y, p, m, race_guess, out, aux, True)
+
+
+@nb.njit(cache=True)
+def rhs_split(t, y, p, m, race_guess, out, aux, with_linear):
+    """``rhs`` with or without the linear modal part ``L y`` (``L`` = [[0, I], [-K, -D]] per mode).
+
+    ``with_linear=False`` gives the remainder ``f(t, y) - L y`` that an integrating-factor
+    (Lawson) scheme integrates explicitly: zero in the modal displacement rows, the modal forces
+    (contact, gravity, unbalance, gyroscopic ``-omega G a_dot``) in the modal velocity rows, and
+    every other row unchanged.
+    """
     phi, unb_x, unb_y = m.phi, m.unbalance_x, m.unbalance_y
     N = m.stiffness.shape[0]
     off = state_offsets(N)
@@ -367,14 +379,17 @@ def rhs(t, y, p, m, race_guess, out, aux):
     su = e * (w * w * sph - wdot * cph)
     wunb = 0.0
     for k in range(N):
-        out[k] = y[iv + k]
+        out[k] = y[iv + k] if with_linear else 0.0
         wunb += (cu * unb_x[k] + su * unb_y[k]) * y[iv + k]
         gv = 0.0
         for j in range(N):
             gv += m.G[k, j] * y[iv + j]
         f = (m.gravity[k] + cu * unb_x[k] + su * unb_y[k]
              + phi[0, k] * fsx0 + phi[1, k] * fsy0 + phi[2, k] * fsx1 + phi[3, k] * fsy1)
-        out[iv + k] = f - m.damping[k] * y[iv + k] - w * gv - m.stiffness[k] * y[k]
+        if with_linear:
+            out[iv + k] = f - m.damping[k] * y[iv + k] - w * gv - m.stiffness[k] * y[k]
+        else:
+            out[iv + k] = f - w * gv
         wdiss += m.damping[k] * y[iv + k] * y[iv + k]
     out[iphi] = w
     out[iw] = wdot

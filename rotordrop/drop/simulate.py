@@ -48,6 +48,18 @@ def stable_step_limit(model, omega_rad_s: float) -> float:
     return STABILITY_FACTOR / max(w_max, 1.0)
 
 
+def lawson_step_limit(model, omega_rad_s: float) -> float:
+    """Largest step [s] of the Lawson scheme (``drop.lawson``): the modes are exact, so only the
+    explicit gyroscopic term ``omega G`` (spectral radius) is held inside DOPRI5's stability
+    region; at most ``LAWSON_MAX_STEP_S``."""
+    rho = float(np.max(np.abs(np.linalg.eigvals(model.modal.G)))) if model.modal.G.size else 0.0
+    return min(LAWSON_MAX_STEP_S, STABILITY_FACTOR / max(omega_rad_s * rho, 1e-30))
+
+
+#: the Lawson scheme's step never exceeds this (free flight before the impact is smooth)
+LAWSON_MAX_STEP_S = 1e-3
+
+
 def simulate(case: DropCase | None = None, progress: bool = False, chunks: int = 1) -> DropResult:
     """Simulate the drop of ``case`` (the paper's drop, 1 s, by default).
 
@@ -81,7 +93,15 @@ def integrate_history(case, model, progress=False, chunks=1) -> tuple:
     k1 = np.zeros(n)
     aux1 = np.zeros(N_AUX)
     args = (model.params, model.modal, race_guess)
-    kernel.rhs(0.0, y, *args, k1, aux1)
+    lawson_run = case.integrator == "lawson"
+    if lawson_run:
+        from . import lawson
+        kernel.rhs_split(0.0, y, *args, k1, aux1, False)
+        h_max = lawson_step_limit(model, case.omega0_rad_s)
+        peak = np.zeros(2)
+    else:
+        kernel.rhs(0.0, y, *args, k1, aux1)
+        h_max = stable_step_limit(model, case.omega0_rad_s)
     A, C, E = kernel.tableau()
     stats = np.zeros(4)
     ts, ys, auxs = [np.array([0.0])], [y[None, :].copy()], [aux1[None, :].copy()]
@@ -89,7 +109,6 @@ def integrate_history(case, model, progress=False, chunks=1) -> tuple:
     rec_y = np.empty((BUFFER_ROWS, n))
     rec_aux = np.empty((BUFFER_ROWS, N_AUX))
     t, h = 0.0, 1e-6
-    h_max = stable_step_limit(model, case.omega0_rad_s)
 
     def history():
         return (np.concatenate(ts), np.concatenate(ys), np.concatenate(auxs), stats,
@@ -103,9 +122,14 @@ def integrate_history(case, model, progress=False, chunks=1) -> tuple:
     try:
         for t_stop in edges:
             while t < t_stop:
-                code, t_new, h, nrec = kernel.integrate(y, t, t_stop, h, case.rtol, model.atol, *args, k1, aux1,
-                                                        rec_t, rec_y, rec_aux, stats, H_MIN_S, h_max, A, C, E,
-                                                        model.phi_amb)
+                if lawson_run:
+                    code, t_new, h, nrec = lawson.integrate_lawson(
+                        y, t, t_stop, h, case.rtol, model.atol, *args, k1, aux1, rec_t, rec_y, rec_aux, stats,
+                        H_MIN_S, h_max, A, C, E, model.phi_amb, case.record_every, peak)
+                else:
+                    code, t_new, h, nrec = kernel.integrate(
+                        y, t, t_stop, h, case.rtol, model.atol, *args, k1, aux1, rec_t, rec_y, rec_aux, stats,
+                        H_MIN_S, h_max, A, C, E, model.phi_amb)
                 ts.append(rec_t[:nrec].copy())
                 ys.append(rec_y[:nrec].copy())
                 auxs.append(rec_aux[:nrec].copy())

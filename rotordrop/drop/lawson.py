@@ -1,0 +1,212 @@
+"""Integrating-factor (Lawson) Dormand-Prince 5(4): the linear modal part carried exactly.
+
+The drop equations split as ``y' = L y + N(t, y)``: ``L`` is the rotor's linear modal part, one
+damped oscillator per mode, ``[a_k, a_dot_k]' = [[0, 1], [-omega_k^2, -2 zeta_k omega_k]] [a_k,
+a_dot_k]`` (Eq. 1 in modal coordinates, M = I), and ``N`` everything else: contact, friction and
+ball-set forces through the inner race, gyroscopics ``-omega G a_dot``, gravity, unbalance, the
+races' spin, supports, axial DOF and work integrals (``kernel.rhs_split(..., with_linear=False)``).
+With ``v(t) = exp(-(t - t_n) L) y(t)`` the system becomes ``v' = exp(-(t - t_n) L) N(t, exp((t -
+t_n) L) v)``, which has no stiff linear part; it is integrated with the DOPRI5 tableau (Lawson
+1967; Hochbruck & Ostermann, Acta Numerica 2010, section 2.3). Each mode's propagator
+``exp(tau L)`` is the closed-form 2x2 matrix of a damped oscillator (``propagator``).
+
+What this buys: an explicit DOPRI5 step on ``y' = f`` must stay below ``1 / omega_max`` of the
+stiffest kept mode (~25 000 rad/s for the paper rotor, a 40 us step: see
+``simulate.stable_step_limit``), whether or not that mode is excited. Here the modes cost nothing;
+the step follows what stays explicit: the impact (error control), the gyroscopic term (``omega
+|G|`` ~ 2 000 rad/s at 18 000 rpm, ``lawson_step_limit``), the contact stiffness seen through the
+massless race (contact and ball set in series, ~1e8 N/m at the TDB node) and the friction stick
+band on the race spin (``R_i^2 mu_s F_n / (J_i v_reg)``). The error estimate is made in the
+transformed variables and mapped back with ``exp(h L)``.
+"""
+from __future__ import annotations
+
+import math
+
+import numba as nb
+import numpy as np
+
+from .kernel import ERR_FAILED, ERR_TINY, ERROR_EXPONENT, MAX_FACTOR, MIN_FACTOR, REJECT_MAX_FACTOR
+from .kernel import REJECT_MIN_FACTOR, REJECT_NONFINITE_FACTOR, SAFETY, amb_gap_reached, rhs_split
+from .layout import (A_ITER, A_PEN, AUX_PER_BEARING, BUFFER_FULL, DONE, FAIL_NEWTON, FAIL_NONFINITE,
+                     FAIL_STEP, RHS_NEWTON_FAILED, STOP_AMB, STOP_PENETRATION)
+
+
+@nb.njit(cache=True)
+def propagator(k, d, tau, E, row):
+    """``exp(tau L)`` for ``L = [[0, 1], [-k, -d]]`` into ``E[row] = (E11, E12, E21, E22)``.
+
+    With ``alpha = d / 2`` and ``omega_d^2 = k - alpha^2``: ``exp(-alpha tau) [[c + alpha s, s],
+    [-k s, c - alpha s]]``, ``c = cos(omega_d tau)``, ``s = sin(omega_d tau) / omega_d``
+    (cosh / sinh if overdamped, ``c = 1, s = tau`` at ``omega_d = 0``: a rigid-body mode).
+    """
+    al = 0.5 * d
+    w2 = k - al * al
+    if w2 > 0.0:
+        wd = math.sqrt(w2)
+        c = math.cos(wd * tau)
+        s = math.sin(wd * tau) / wd
+    elif w2 < 0.0:
+        wd = math.sqrt(-w2)
+        c = math.cosh(wd * tau)
+        s = math.sinh(wd * tau) / wd
+    else:
+        c = 1.0
+        s = tau
+    e = math.exp(-al * tau)
+    E[row, 0] = e * (c + al * s)
+    E[row, 1] = e * s
+    E[row, 2] = -e * k * s
+    E[row, 3] = e * (c - al * s)
+
+
+@nb.njit(cache=True)
+def integrate_lawson(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec_t, rec_y, rec_aux, stats,
+                     h_min, h_max, CA, CC, CE, phi_amb, record_every, peak):
+    """Advance ``y`` from ``t`` towards ``t_end`` with error-controlled Lawson-DOPRI5 steps.
+
+    Same contract as ``kernel.integrate`` except: ``k1`` holds the *nonlinear part* ``N(t, y)``
+    (``rhs_split(..., False)``), not ``f``. Every ``record_every``-th accepted step is recorded,
+    and always a step where a contact opens or closes or a contact force passes its running
+    maximum ``peak`` (2,) (updated in place), so events and peaks are kept exactly.
+    Returns ``(code, t, h, n_recorded)``.
+    """
+    n = y.shape[0]
+    N = m.stiffness.shape[0]
+    K = np.zeros((7, n))
+    K[0, :] = k1
+    ytmp = np.empty(n)
+    yphys = np.empty(n)
+    ynew = np.empty(n)
+    nl7 = np.empty(n)
+    auxs = np.empty_like(aux1)
+    Ef = np.empty((7 * N, 4))       # exp(c_s h L) per stage s and mode k: row s * N + k
+    Eb = np.empty((7 * N, 4))       # exp(-c_s h L)
+    nrec = 0
+    cap = rec_t.shape[0]
+    since_rec = 0
+    h_prop = -1.0
+    while t < t_end:
+        if nrec >= cap:
+            _export_k1(K, k1)
+            return BUFFER_FULL, t, h, nrec
+        last = False
+        if h > h_max:
+            h = h_max
+        if t + h >= t_end:
+            h = t_end - t
+            last = True
+        if h != h_prop:
+            for s in range(1, 7):
+                for k in range(N):
+                    propagator(m.stiffness[k], m.damping[k], CC[s] * h, Ef, s * N + k)
+                    propagator(m.stiffness[k], m.damping[k], -CC[s] * h, Eb, s * N + k)
+            h_prop = h
+        bad = False
+        newton_bad = False
+        for s in range(1, 7):
+            for i in range(n):
+                acc = 0.0
+                for j in range(s):
+                    acc += CA[s, j] * K[j, i]
+                ytmp[i] = y[i] + h * acc
+            # to physical variables: Y = exp(c h L) V on every modal pair
+            for i in range(2 * N, n):
+                yphys[i] = ytmp[i]
+            for k in range(N):
+                r = s * N + k
+                a, v = ytmp[k], ytmp[N + k]
+                yphys[k] = Ef[r, 0] * a + Ef[r, 1] * v
+                yphys[N + k] = Ef[r, 2] * a + Ef[r, 3] * v
+            st = rhs_split(t + CC[s] * h, yphys, p, m, race_guess, K[s], auxs, False)
+            stats[2] += 1
+            stats[3] += abs(auxs[A_ITER]) + abs(auxs[AUX_PER_BEARING + A_ITER])
+            if st == RHS_NEWTON_FAILED:
+                newton_bad = True
+            if s == 6:
+                for i in range(n):
+                    nl7[i] = K[s, i]
+            # back to the frame of t_n: K = exp(-c h L) N (the displacement rows of N are zero)
+            for k in range(N):
+                r = s * N + k
+                nv = K[s, N + k]
+                K[s, k] = Eb[r, 1] * nv
+                K[s, N + k] = Eb[r, 3] * nv
+        # stage 7 sits at the 5th-order solution (FSAL): yphys is y_{n+1}
+        err = 0.0
+        for i in range(n):
+            ynew[i] = yphys[i]
+            if not math.isfinite(ynew[i]):
+                bad = True
+        r6 = 6 * N
+        for i in range(n):
+            ei = 0.0
+            for s in range(7):
+                ei += CE[s] * K[s, i]
+            ytmp[i] = h * ei
+        for k in range(N):       # error of the transformed variables, mapped to y at t_{n+1}
+            a, v = ytmp[k], ytmp[N + k]
+            ytmp[k] = Ef[r6 + k, 0] * a + Ef[r6 + k, 1] * v
+            ytmp[N + k] = Ef[r6 + k, 2] * a + Ef[r6 + k, 3] * v
+        for i in range(n):
+            sc = atol[i] + rtol * max(abs(y[i]), abs(ynew[i]))
+            err += (ytmp[i] / sc) ** 2
+        err = math.sqrt(err / n)
+        if bad or newton_bad or not math.isfinite(err):
+            err = ERR_FAILED
+        if err <= 1.0:
+            t = t_end if last else t + h
+            for i in range(n):
+                y[i] = ynew[i]
+                K[0, i] = nl7[i]
+            # record on stride, on a contact opening/closing, on a new peak, and at the end
+            event = False
+            for b in range(2):
+                fn_new = auxs[AUX_PER_BEARING * b]
+                fn_old = aux1[AUX_PER_BEARING * b]
+                if (fn_new > 0.0) != (fn_old > 0.0):
+                    event = True
+                if fn_new > peak[b]:
+                    peak[b] = fn_new
+                    event = True
+            for i in range(aux1.shape[0]):
+                aux1[i] = auxs[i]
+            stats[0] += 1
+            since_rec += 1
+            stop_pen = aux1[A_PEN] > p.max_penetration_m or aux1[AUX_PER_BEARING + A_PEN] > p.max_penetration_m
+            stop_amb = amb_gap_reached(y, phi_amb, p.amb_air_gap_m)
+            if event or since_rec >= record_every or last or stop_pen or stop_amb:
+                rec_t[nrec] = t
+                rec_y[nrec, :] = y
+                rec_aux[nrec, :] = aux1
+                nrec += 1
+                since_rec = 0
+            if stop_pen:
+                _export_k1(K, k1)
+                return STOP_PENETRATION, t, h, nrec
+            if stop_amb:
+                _export_k1(K, k1)
+                return STOP_AMB, t, h, nrec
+            fac = SAFETY * err ** ERROR_EXPONENT if err > ERR_TINY else MAX_FACTOR
+            h *= min(MAX_FACTOR, max(MIN_FACTOR, fac))
+        else:
+            stats[1] += 1
+            fac = SAFETY * err ** ERROR_EXPONENT if err < 0.1 * ERR_FAILED else REJECT_NONFINITE_FACTOR
+            h *= max(REJECT_MIN_FACTOR, min(REJECT_MAX_FACTOR, fac))
+            if h < h_min:
+                _export_k1(K, k1)
+                if bad:
+                    return FAIL_NONFINITE, t, h, nrec
+                if newton_bad:
+                    return FAIL_NEWTON, t, h, nrec
+                return FAIL_STEP, t, h, nrec
+    _export_k1(K, k1)
+    return DONE, t, h, nrec
+
+
+
+@nb.njit(cache=True)
+def _export_k1(K, k1):
+    """``k1`` = the nonlinear part at the current state (first same as last, for the next call)."""
+    for i in range(k1.shape[0]):
+        k1[i] = K[0, i]
