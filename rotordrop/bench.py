@@ -16,7 +16,14 @@ numba compile warm-up. Reported (one JSON object with ``--json``):
   and ``speedup_vs_solve_ivp`` = that per-simulated-second cost divided by the kernel's over the
   same window (integration only, model assembly excluded on both sides);
 * ``whirl_real_time_factor``: the same for the whirl case (free race, mu_kinetic 0.3, drop phase
-  0, ``t_end_s``): dry-friction backward whirl, with ``whirl_steps`` and ``whirl_label``.
+  0, ``t_end_s``): dry-friction backward whirl, with ``whirl_steps`` and ``whirl_label``;
+* ``methods``: the default integrator ("lawson", ``drop.lawson``) beside the explicit DOPRI5 it
+  replaced ("dopri5"), same drop, same run, repeats interleaved: steps, rhs calls, Newton
+  iterations, us per step, wall and real-time factor, impact-peak error against a 100x tighter
+  run of the same method and against the tight DOPRI5 run, and the energy residual
+  (``max |total - total(0)|`` of ``DropResult.energy``, J); ``speedup_vs_dopri5`` = DOPRI5's median
+  wall / the default's (``whirl_speedup_vs_dopri5`` the same on the whirl case). This ratio,
+  measured in one process, is the figure that decides on a shared, noisy machine.
 """
 from __future__ import annotations
 
@@ -25,6 +32,50 @@ import statistics
 import time
 
 import numpy as np
+
+
+def _interleaved(cases: dict, repeats: int) -> tuple:
+    """Median integration wall time per named case, repeats interleaved (A B A B ...)."""
+    from .drop import simulate
+    walls = {name: [] for name in cases}
+    results = {}
+    for _ in range(repeats):
+        for name, c in cases.items():
+            results[name] = simulate(c)
+            walls[name].append(results[name].stats["wall_s"])
+    return {name: statistics.median(w) for name, w in walls.items()}, results
+
+
+def _energy_residual_J(res) -> float:
+    total = res.energy["total"]
+    return float(np.max(np.abs(total - total[0])))
+
+
+def compare_methods(case, repeats=3) -> dict:
+    """The default integrator beside DOPRI5 on ``case`` (same run, interleaved repeats)."""
+    from .drop import simulate
+    cases = {"lawson": case.replace(integrator="lawson"), "dopri5": case.replace(integrator="dopri5")}
+    for c in cases.values():
+        simulate(dataclasses.replace(c, t_end_s=1e-3))        # compile / load the numba cache
+    walls, results = _interleaved(cases, repeats)
+    tights = {name: simulate(dataclasses.replace(c, rtol=c.rtol / 100, atol_m=c.atol_m / 100))
+              for name, c in cases.items()}
+    ref_peaks = tights["dopri5"].impact_peaks()
+    out = {}
+    for name, res in results.items():
+        st = res.stats
+        peaks = res.impact_peaks()
+        out[name] = {
+            "rtol": cases[name].rtol, "steps": st["steps"], "rejected_steps": st["rejected"],
+            "rhs_calls": st["rhs_calls"], "newton_iterations_per_rhs_call": st["newton_iterations"] / st["rhs_calls"],
+            "wall_s": walls[name], "real_time_factor": case.t_end_s / walls[name],
+            "us_per_step": 1e6 * walls[name] / st["steps"],
+            "impact_peak_Fc_N": peaks.tolist(),
+            "peak_force_rel_err_vs_tight": float(np.max(np.abs(peaks / tights[name].impact_peaks() - 1.0))),
+            "peak_force_rel_err_vs_tight_dopri5": float(np.max(np.abs(peaks / ref_peaks - 1.0))),
+            "energy_residual_J": _energy_residual_J(res), "tight_steps": tights[name].stats["steps"],
+        }
+    return {"methods": out, "speedup_vs_dopri5": walls["dopri5"] / walls["lawson"]}, results["lawson"], tights["lawson"]
 
 
 def _kernel_window(case, repeats):
@@ -136,11 +187,12 @@ def run_bench(t_end_s=1.0, repeats=3, baseline_window_s=0.012, machine=None) -> 
     from .drop import DropCase, simulate
     case = DropCase(machine=machine, t_end_s=t_end_s, support="rigid")
     simulate(dataclasses.replace(case, t_end_s=1e-3))        # compile / load the numba cache
-    wall, res = _kernel_window(case, repeats)
-    if not np.any(res.contact_force_N > 0):       # every figure below is about the impact
+    short = simulate(dataclasses.replace(case, t_end_s=min(t_end_s, 0.01)))
+    if not np.any(short.contact_force_N > 0):       # every figure below is about the impact
         raise ValueError(f"bench.t_end = {t_end_s:g} s ends before the first impact (no contact force in "
                          f"the run; the shaft falls the air gap in ~4.5 ms): accepted t_end >= 0.01 s")
-    tight = simulate(dataclasses.replace(case, rtol=case.rtol / 100, atol_m=case.atol_m / 100))
+    methods, res, tight = compare_methods(case, repeats)
+    wall = methods["methods"]["lawson"]["wall_s"]
     pk = res.peaks()
     pt = tight.peaks()
     err_full = max(abs(pk[f"peak_Fc_TDB{b}_N"] / pt[f"peak_Fc_TDB{b}_N"] - 1.0) for b in (1, 2))
@@ -152,6 +204,7 @@ def run_bench(t_end_s=1.0, repeats=3, baseline_window_s=0.012, machine=None) -> 
     whirl = whirl_speed(case, repeats)
     return {
         "simulated_s": t_end_s,
+        "integrator": case.integrator,
         "wall_s": wall,
         "real_time_factor": t_end_s / wall,
         "steps": res.stats["steps"],
@@ -169,6 +222,7 @@ def run_bench(t_end_s=1.0, repeats=3, baseline_window_s=0.012, machine=None) -> 
         "baseline_wall_per_simulated_s": bwall / baseline_window_s,
         "speedup_vs_solve_ivp": (bwall / baseline_window_s) / (kwall / baseline_window_s),
         "repeats": repeats,
+        **methods,
         **whirl,
         **cost,
         **sweep_parallel_speedup(),
@@ -179,6 +233,14 @@ def whirl_speed(case, repeats) -> dict:
     """Real-time factor of the bench's whirl case: ``case`` with a free race at mu_kinetic 0.3."""
     from .drop import classify
     whirl = case.replace(mu_kinetic=0.3, drop_phase_rad=0.0)
-    wall, res = _kernel_window(whirl, repeats)
-    return {"whirl_real_time_factor": whirl.t_end_s / wall, "whirl_wall_s": wall,
-            "whirl_steps": res.stats["steps"], "whirl_label": list(classify(res).label)}
+    cases = {"lawson": whirl.replace(integrator="lawson"), "dopri5": whirl.replace(integrator="dopri5")}
+    walls, results = _interleaved(cases, repeats)
+    res = results["lawson"]
+    return {"whirl_real_time_factor": whirl.t_end_s / walls["lawson"], "whirl_wall_s": walls["lawson"],
+            "whirl_steps": res.stats["steps"], "whirl_label": list(classify(res).label),
+            "whirl_dopri5_real_time_factor": whirl.t_end_s / walls["dopri5"],
+            "whirl_dopri5_steps": results["dopri5"].stats["steps"],
+            "whirl_dopri5_label": list(classify(results["dopri5"]).label),
+            "whirl_speedup_vs_dopri5": walls["dopri5"] / walls["lawson"],
+            "whirl_energy_residual_J": _energy_residual_J(res),
+            "whirl_dopri5_energy_residual_J": _energy_residual_J(results["dopri5"])}

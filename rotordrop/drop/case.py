@@ -29,6 +29,7 @@ __all__ = ["DropCase", "load_case", "DEFAULT_MODES_PER_PLANE"]
 #: the integrators ``simulate`` offers (``DropCase.integrator``) and their default ``rtol``
 INTEGRATORS = ("lawson", "dopri5")
 DEFAULT_RTOL = {"lawson": 1e-6, "dopri5": 1e-5}
+DEFAULT_ATOL_M = {"lawson": 1e-11, "dopri5": 1e-10}
 
 #: modes per bending plane when ``n_modes`` is None: every planar free-free mode below
 #: ``fe.DEFAULT_CUTOFF_HZ`` (5 kHz; 7 modes for the paper rotor). Convergence: notebooks 01, 06.
@@ -69,11 +70,12 @@ class DropCase:
         Modes kept per plane (rigid-body modes included); default: every mode below 5 kHz.
     rtol : float, optional
         Relative tolerance of the adaptive integrator; default ``DEFAULT_RTOL[integrator]``
-        (1e-6 for "lawson", 1e-5 for "dopri5": the two then give the impact peaks to ~0.1 % of a
-        100x tighter run; the Lawson steps are set by the error estimate, DOPRI5's by its
-        stability limit, which makes it more accurate than its tolerance).
-    atol_m : float
-        Absolute displacement tolerance; velocity tolerances are scaled from it.
+        (1e-6 for "lawson", 1e-5 for "dopri5"; with ``atol_m`` 1e-11 / 1e-10 m the two give the
+        impact peaks to ~0.1 % of a 100x tighter run: the Lawson steps are set by the error
+        estimate, DOPRI5's by its stability limit, which makes it more accurate than its tolerance).
+    atol_m : float, optional
+        Absolute displacement tolerance; velocity tolerances are scaled from it. Default
+        ``DEFAULT_ATOL_M[integrator]`` (1e-11 m for "lawson", 1e-10 m for "dopri5").
     gyroscopic : bool
         Include the gyroscopic coupling (the paper neglected it).
     axial : bool
@@ -116,7 +118,7 @@ class DropCase:
     drop_phase_rad: float = 0.0
     n_modes: int | None = DEFAULT_MODES_PER_PLANE
     rtol: float | None = None
-    atol_m: float = 1e-10
+    atol_m: float | None = None
     gyroscopic: bool = True
     axial: bool = True
     residual_flexibility: bool = False
@@ -174,6 +176,8 @@ class DropCase:
         check_choice(o, "integrator", self.integrator, INTEGRATORS)
         if self.rtol is None:
             object.__setattr__(self, "rtol", DEFAULT_RTOL[self.integrator])
+        if self.atol_m is None:
+            object.__setattr__(self, "atol_m", DEFAULT_ATOL_M[self.integrator])
         check_real(o, "rtol", self.rtol, 0.0, 1e-2, lo_open=True)
         check_real(o, "atol_m", self.atol_m, 0.0, 1e-6, lo_open=True)
         if self.max_penetration_m is not None:

@@ -1,0 +1,92 @@
+"""The Lawson integrator (``drop.lawson``, the default) against a tight explicit DOPRI5 reference.
+
+Numbers behind these bounds (0.3 s reference drop, one run; tight = DOPRI5 at rtol 1e-7,
+atol 1e-12 m): first contact 4.778 / 4.769 ms (tight / Lawson default; the default's first
+recorded contact sample lies within one step after it), first-impact peak 1627.8 / 1628.5 N at
+TDB1, rolling from 0.241 / 0.240 s at TDB1, speed loss 5.264 / 5.264 rad/s; energy residual
+7e-5 J (Lawson) against 1.9e-4 J (default DOPRI5); 3 868 steps against 7 933.
+"""
+import math
+
+import numpy as np
+import pytest
+
+from rotordrop.drop import DropCase, classify, simulate
+from rotordrop.drop.diagnostics import first_impact, rolling_time, speed_loss
+from rotordrop.drop.lawson import propagator
+from rotordrop.drop.model import build_model
+from rotordrop.drop.simulate import lawson_step_limit, stable_step_limit
+
+T = 0.3
+
+
+@pytest.fixture(scope="module")
+def runs():
+    tight = simulate(DropCase(t_end_s=T, integrator="dopri5", rtol=1e-7, atol_m=1e-12))
+    return tight, simulate(DropCase(t_end_s=T)), simulate(DropCase(t_end_s=T, integrator="dopri5"))
+
+
+def test_propagator_is_the_exact_damped_oscillator():
+    from scipy.linalg import expm
+    E = np.zeros((3, 4))
+    for row, (k, d) in enumerate([(6.2e8, 2 * 0.005 * 24910.0), (0.0, 0.0), (1.0, 3.0)]):  # light, rigid, overdamped
+        propagator(k, d, 3e-4, E, row)
+        assert np.allclose(E[row].reshape(2, 2), expm(3e-4 * np.array([[0.0, 1.0], [-k, -d]])), rtol=1e-10, atol=1e-14)
+
+
+def test_lawson_step_is_not_held_by_the_stiffest_mode():
+    model = build_model(DropCase())
+    w = DropCase().omega0_rad_s
+    assert lawson_step_limit(model, w) > 10 * stable_step_limit(model, w)
+
+
+def test_lawson_converges_to_the_tight_reference_first_impact_rolling_and_speed_loss(runs):
+    tight, lawson, dopri = runs
+    assert lawson.meta["case"]["integrator"] == "lawson" and lawson.stats["steps"] < 0.6 * dopri.stats["steps"]
+    for ref, new in zip(first_impact(tight), first_impact(lawson)):
+        assert new.start_s == pytest.approx(ref.start_s, abs=2e-5)
+        assert new.peak_N == pytest.approx(ref.peak_N, rel=0.01)
+    for ref, new in zip(rolling_time(tight), rolling_time(lawson)):
+        assert new == pytest.approx(ref, abs=0.01)
+    assert speed_loss(lawson).loss_rad_s == pytest.approx(speed_loss(tight).loss_rad_s, rel=0.01)
+
+
+def test_lawson_energy_budget_closes_at_least_as_well_as_dopri5(runs):
+    _, lawson, dopri = runs
+    res = {name: float(np.max(np.abs(r.energy["total"] - r.energy["total"][0]))) for name, r in
+           (("lawson", lawson), ("dopri5", dopri))}
+    assert res["lawson"] <= 1.5 * res["dopri5"]
+    assert res["lawson"] < 1e-3 * lawson.energy["spin_kinetic"][0] * 1e-3     # under a millionth of the spin energy
+
+
+@pytest.mark.parametrize("phase", [0.0, 1.0, 4.0])
+def test_whirl_classification_of_the_bench_case_and_other_phases_is_unchanged(phase):
+    c = DropCase(t_end_s=T, mu_kinetic=0.3, drop_phase_rad=phase)
+    new, old = classify(simulate(c)), classify(simulate(c.replace(integrator="dopri5")))
+    assert new.label == old.label == ("backward_whirl", "backward_whirl")
+    assert np.allclose(new.whirl_speed_ratio, old.whirl_speed_ratio, atol=0.01)
+
+
+def test_a_borderline_phase_follows_the_tight_reference():
+    # at phase 2.5 the default DOPRI5 calls TDB1 "rolling"; DOPRI5 at rtol 1e-6 and 1e-7 and
+    # Lawson agree on "bouncing"
+    c = DropCase(t_end_s=T, mu_kinetic=0.3, drop_phase_rad=2.5)
+    tight = classify(simulate(c.replace(integrator="dopri5", rtol=1e-7, atol_m=1e-12)))
+    assert classify(simulate(c)).label == tight.label
+
+
+def test_record_every_keeps_events_and_peaks():
+    full = simulate(DropCase(t_end_s=0.05))
+    thin = simulate(DropCase(t_end_s=0.05, record_every=20))
+    assert thin.t.size < 0.3 * full.t.size and np.array_equal(thin.t[-1:], full.t[-1:])
+    assert np.array_equal(thin.contact_force_N.max(axis=0), full.contact_force_N.max(axis=0))
+    ev = [len(first_impact(r)) for r in (full, thin)]
+    assert ev[0] == ev[1] and first_impact(thin)[0].start_s == first_impact(full)[0].start_s
+
+
+def test_record_every_needs_the_lawson_integrator():
+    with pytest.raises(ValueError, match="record_every"):
+        DropCase(integrator="dopri5", record_every=5)
+    with pytest.raises(ValueError, match="integrator"):
+        DropCase(integrator="euler")
+    assert math.isclose(DropCase(integrator="dopri5").rtol, 1e-5) and DropCase().rtol == 1e-6
