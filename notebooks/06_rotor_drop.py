@@ -213,7 +213,7 @@ display(Markdown("| key | value | source |\n|---|---|---|\n" + "\n".join(rows)))
 # ## 2 · The reference drop
 #
 # `DropCase(t_end_s=1.0)`: the paper machine, rigid housing (the paper's "without support"),
-# default tolerance `rtol = 1e-5`.
+# default integrator and tolerance (Lawson, `rtol = 1e-6`, `atol_m = 1e-11`; section 4).
 
 # %%
 ref, wall_ref = run(t_end_s=1.0)
@@ -579,8 +579,8 @@ assert float(delta_c(paper["peak_Fc_conclusions_nosupport"]["value"])) > 50 * ga
 #
 # ### Tolerance
 #
-# `rtol` from 1e-4 to 1e-7, with `atol_m` scaled alike (1e-5 m × rtol; the default pair is
-# 1e-5 / 1e-10 m).
+# `rtol` from 1e-4 to 1e-7, with `atol_m` scaled alike (1e-5 m × rtol; the default pair of the
+# Lawson integrator is 1e-6 / 1e-11 m, that of `integrator="dopri5"` 1e-5 / 1e-10 m).
 
 # %%
 T_CONV = 0.25
@@ -606,13 +606,15 @@ display(Markdown(
     f"| rtol | steps | rejected | wall (integrator) [s] | peak $F_c$ in the first {W_SHORT * 1e3:.0f} ms, TDB1 / TDB2 [N] | "
     f"vs rtol 1e-7 | peak $F_c$ over {T_CONV} s [N] | max y over {T_CONV} s [µm] |\n"
     "|---|---|---|---|---|---|---|---|\n" + "\n".join(rows)))
-err_default = max(abs(window_peak(tol_runs[1e-5][0], k) / window_peak(tight, k) - 1) for k in range(2))
+err_default = max(abs(window_peak(tol_runs[DropCase().rtol][0], k) / window_peak(tight, k) - 1) for k in range(2))
 assert err_default < 0.02                    # the accuracy target, on the short window
 
 # %% [markdown]
 # On the short window the default tolerance matches the 100× tighter run to a small fraction of
-# a percent. At rtol ≥ 1e-5 the stability cap, not the error estimate, sets the steps, so the
-# default costs no more than 1e-4. Over 0.25 s the peak itself moves by tens of percent between tolerances, and the
+# a percent. The default Lawson integrator carries the modes exactly, so its error estimate sets
+# the steps and they grow as the tolerance tightens; the explicit `integrator="dopri5"` is held
+# by the stability cap of the stiffest mode at rtol ≥ 1e-5, which is why it needs the looser
+# default for the same accuracy (`tests/test_speed.py` checks the two against each other). Over 0.25 s the peak itself moves by tens of percent between tolerances, and the
 # figure below shows why: tolerance-sized differences grow until, by ~0.04 s, two runs are
 # different trajectories. The bouncing phase is chaotic. This is a property of the physics: an
 # impact against a convex race turns a small difference in position into a larger difference

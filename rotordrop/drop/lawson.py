@@ -31,6 +31,10 @@ from .kernel import REJECT_MIN_FACTOR, REJECT_NONFINITE_FACTOR, SAFETY, amb_gap_
 from .layout import (A_ITER, A_PEN, AUX_PER_BEARING, BUFFER_FULL, DONE, FAIL_NEWTON, FAIL_NONFINITE,
                      FAIL_STEP, RHS_NEWTON_FAILED, STOP_AMB, STOP_PENETRATION)
 
+#: after an accepted step the step is kept when the controller would grow it by at most this
+#: factor: the propagators (3 transcendental functions per mode and stage) are then reused
+KEEP_STEP_FACTOR = 1.3
+
 
 @nb.njit(cache=True)
 def propagator(k, d, tau, E, row):
@@ -99,8 +103,19 @@ def integrate_lawson(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec
         if h != h_prop:
             for s in range(1, 7):
                 for k in range(N):
-                    propagator(m.stiffness[k], m.damping[k], CC[s] * h, Ef, s * N + k)
-                    propagator(m.stiffness[k], m.damping[k], -CC[s] * h, Eb, s * N + k)
+                    r = s * N + k
+                    if s > 1 and CC[s] == CC[s - 1]:          # stages 6 and 7 both at c = 1
+                        for q in range(4):
+                            Ef[r, q] = Ef[r - N, q]
+                            Eb[r, q] = Eb[r - N, q]
+                        continue
+                    propagator(m.stiffness[k], m.damping[k], CC[s] * h, Ef, r)
+                    # exp(-tau L) = exp(tau L)^-1, det exp(tau L) = exp(-d tau)
+                    inv_det = math.exp(m.damping[k] * CC[s] * h)
+                    Eb[r, 0] = Ef[r, 3] * inv_det
+                    Eb[r, 1] = -Ef[r, 1] * inv_det
+                    Eb[r, 2] = -Ef[r, 2] * inv_det
+                    Eb[r, 3] = Ef[r, 0] * inv_det
             h_prop = h
         bad = False
         newton_bad = False
@@ -188,7 +203,8 @@ def integrate_lawson(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec
                 _export_k1(K, k1)
                 return STOP_AMB, t, h, nrec
             fac = SAFETY * err ** ERROR_EXPONENT if err > ERR_TINY else MAX_FACTOR
-            h *= min(MAX_FACTOR, max(MIN_FACTOR, fac))
+            if not 1.0 <= fac <= KEEP_STEP_FACTOR:        # a small increase is not worth new propagators
+                h *= min(MAX_FACTOR, max(MIN_FACTOR, fac))
         else:
             stats[1] += 1
             fac = SAFETY * err ** ERROR_EXPONENT if err < 0.1 * ERR_FAILED else REJECT_NONFINITE_FACTOR
