@@ -18,11 +18,10 @@ import numpy as np
 from .case import DropCase
 from .energy import energy_budget
 from .layout import (A_DX, A_DY, A_FN, A_FT, A_FZ, A_PEN, A_QMAX, A_THRUST, A_VSLIP, AUX_PER_BEARING,
-                     N_AUX, offsets)
+                     BUFFER_FULL, DONE, FAILURE_REASONS, N_AUX, STOP_AMB, STOP_PENETRATION, offsets)
 from .model import build_model
 from .result import DropResult, SimulationError
 
-_FAILURES = {2: "non-finite state", 3: "step size underflow", 4: "inner-race equilibrium did not converge"}
 H_MIN_S = 1e-12
 BUFFER_ROWS = 4000          # a flush (and progress update) every 4000 accepted steps
 
@@ -45,8 +44,20 @@ def stable_step_limit(model, omega_rad_s: float) -> float:
 
     The gyroscopic split at spin ``omega`` raises a forward whirl by at most ``omega * max|G|``.
     """
-    w_max = float(np.sqrt(np.max(model.kd))) + omega_rad_s * float(np.max(np.abs(model.G)))
+    w_max = float(np.sqrt(np.max(model.modal.stiffness))) + omega_rad_s * float(np.max(np.abs(model.modal.G)))
     return STABILITY_FACTOR / max(w_max, 1.0)
+
+
+def lawson_step_limit(model, omega_rad_s: float) -> float:
+    """Largest step [s] of the Lawson scheme (``drop.lawson``): the modes are exact, so only the
+    explicit gyroscopic term ``omega G`` (spectral radius) is held inside DOPRI5's stability
+    region; at most ``LAWSON_MAX_STEP_S``."""
+    rho = float(np.max(np.abs(np.linalg.eigvals(model.modal.G)))) if model.modal.G.size else 0.0
+    return min(LAWSON_MAX_STEP_S, STABILITY_FACTOR / max(omega_rad_s * rho, 1e-30))
+
+
+#: the Lawson scheme's step never exceeds this (free flight before the impact is smooth)
+LAWSON_MAX_STEP_S = 1e-3
 
 
 def simulate(case: DropCase | None = None, progress: bool = False, chunks: int = 1) -> DropResult:
@@ -78,11 +89,19 @@ def integrate_history(case, model, progress=False, chunks=1) -> tuple:
     t_wall = time.perf_counter()
     y = model.y0.copy()
     n = y.size
-    warm = np.zeros((2, 2))
+    race_guess = np.zeros((2, 2))
     k1 = np.zeros(n)
     aux1 = np.zeros(N_AUX)
-    args = (model.P, model.phi, model.kd, model.dd, model.G, model.grav, model.ux, model.uy, warm)
-    kernel.rhs(0.0, y, *args, k1, aux1)
+    args = (model.params, model.modal, race_guess)
+    lawson_run = case.integrator == "lawson"
+    if lawson_run:
+        from . import lawson
+        kernel.rhs_split(0.0, y, *args, k1, aux1, False)
+        h_max = lawson_step_limit(model, case.omega0_rad_s)
+        peak = np.zeros(2)
+    else:
+        kernel.rhs(0.0, y, *args, k1, aux1)
+        h_max = stable_step_limit(model, case.omega0_rad_s)
     A, C, E = kernel.tableau()
     stats = np.zeros(4)
     ts, ys, auxs = [np.array([0.0])], [y[None, :].copy()], [aux1[None, :].copy()]
@@ -90,7 +109,6 @@ def integrate_history(case, model, progress=False, chunks=1) -> tuple:
     rec_y = np.empty((BUFFER_ROWS, n))
     rec_aux = np.empty((BUFFER_ROWS, N_AUX))
     t, h = 0.0, 1e-6
-    h_max = stable_step_limit(model, case.omega0_rad_s)
 
     def history():
         return (np.concatenate(ts), np.concatenate(ys), np.concatenate(auxs), stats,
@@ -104,19 +122,24 @@ def integrate_history(case, model, progress=False, chunks=1) -> tuple:
     try:
         for t_stop in edges:
             while t < t_stop:
-                code, t_new, h, nrec = kernel.integrate(y, t, t_stop, h, case.rtol, model.atol, *args, k1, aux1,
-                                                        rec_t, rec_y, rec_aux, stats, H_MIN_S, h_max, A, C, E,
-                                                        model.phi_amb)
+                if lawson_run:
+                    code, t_new, h, nrec = lawson.integrate_lawson(
+                        y, t, t_stop, h, case.rtol, model.atol, *args, k1, aux1, rec_t, rec_y, rec_aux, stats,
+                        H_MIN_S, h_max, A, C, E, model.phi_amb, case.record_every, peak)
+                else:
+                    code, t_new, h, nrec = kernel.integrate(
+                        y, t, t_stop, h, case.rtol, model.atol, *args, k1, aux1, rec_t, rec_y, rec_aux, stats,
+                        H_MIN_S, h_max, A, C, E, model.phi_amb)
                 ts.append(rec_t[:nrec].copy())
                 ys.append(rec_y[:nrec].copy())
                 auxs.append(rec_aux[:nrec].copy())
                 if bar is not None:
                     bar.update(t_new - t)
                 t = t_new
-                if code in (kernel.STOP_AMB, kernel.STOP_PENETRATION):
+                if code in (STOP_AMB, STOP_PENETRATION):
                     return (*history(), _stop_sentence(code, case, model, y, aux1, t))
-                if code not in (kernel.DONE, kernel.BUFFER_FULL):
-                    raise SimulationError(t, f"{_FAILURES[code]} (step {h:.3g} s)", _assemble(case, model, *history()))
+                if code not in (DONE, BUFFER_FULL):
+                    raise SimulationError(t, f"{FAILURE_REASONS[code]} (step {h:.3g} s)", _assemble(case, model, *history()))
     finally:
         if bar is not None:
             bar.close()
@@ -125,9 +148,8 @@ def integrate_history(case, model, progress=False, chunks=1) -> tuple:
 
 def _stop_sentence(code, case, model, y, aux, t) -> str:
     """Which physical limit ended the drop, where and when."""
-    from . import kernel
     m = case.machine.rotor
-    if code == kernel.STOP_AMB:
+    if code == STOP_AMB:
         xy = (model.phi_amb @ y[:model.n_modal]).reshape(2, 2)
         b = int(np.argmax(np.hypot(xy[:, 0], xy[:, 1])))
         node = m.amb_nodes[b]
