@@ -104,8 +104,11 @@ for s, r in peaks.items():
     assert min(r["max_r_TDB1_m"], r["max_r_TDB2_m"]) > gap, s
 
 balance = []
+ended = {s: r.stopped for s, r in res.items() if r.stopped is not None}
 for s in ("design1", "design3", "design5", "Cs1", "Cs2"):
     sup, r = resolve_support(m, s), res[s]
+    if s in ended:          # the ring let the shaft reach the AMB air gap: the drop has no late phase
+        continue
     tail = r.t >= 0.5
     fy = sum(-sup.stiffness_N_m * np.trapezoid(r.outer_race_m[tail, b, 1], r.t[tail]) / (r.t[-1] - 0.5)
              for b in range(2))
@@ -113,7 +116,12 @@ for s in ("design1", "design3", "design5", "Cs1", "Cs2"):
     balance.append((s, fy, w))
     assert abs(fy / w - 1) < 0.03, (s, fy, w)
 display(Markdown("| support | mean ring force, last 0.5 s [N] | weight of rotor + races [N] |\n|---|---|---|\n"
-                 + "\n".join(f"| {s} | {f:.1f} | {w:.1f} |" for s, f, w in balance)))
+                 + "\n".join(f"| {s} | {f:.1f} | {w:.1f} |" for s, f, w in balance)
+                 + "".join(f"\n\n**{s}** ended early: {why}." for s, why in ended.items())))
+# the softest ring (Ks = 2.95e6 N/m: the rotor's weight alone sags it by ~53 um) cannot keep the shaft
+# off the magnetic bearings; the stiffer designs and the Table 3 ring run the full second
+assert "design1" in ended and "air gap" in ended["design1"]
+assert not {"design3", "design4", "design5", "Cs1", "Cs2", "rigid"} & set(ended)
 
 # %% [markdown]
 # ## Table 6: maximum displacement at the TDBs
@@ -172,11 +180,13 @@ sag = [G * m.rotor.mass_kg / 2 / k for k in ks]
 # the softest ring lets the shaft go furthest, by more than its static sag over the stiffest
 assert y1[0] > y1[-1] + 0.5 * (sag[0] - sag[-1])
 # relative to its outer race the shaft stays close to the gap for every ring, as in Table 6
+# (of the designs that run the full second: Design_1's drop ends at the AMB gap within ~7 ms)
 rel_all = np.array([[disp[f"design{i}"][1][k] for k in ("max_x_TDB1_m", "max_y_TDB1_m", "max_x_TDB2_m",
-                                                         "max_y_TDB2_m")] for i in range(1, 6)])
+                                                         "max_y_TDB2_m")] for i in range(1, 6) if f"design{i}" not in ended])
 assert np.all((rel_all > 0.85 * gap) & (rel_all < 1.2 * gap))
 display(Markdown(
-    f"**Reading Table 6.** Our maximum $|y|$ at TDB1 falls from {y1[0] * 1e3:.3f} mm on the 0.37 mm ring to "
+    f"**Reading Table 6.** Our maximum $|y|$ at TDB1 falls from {y1[0] * 1e3:.3f} mm on the 0.37 mm ring (reached "
+    f"within {res['design1'].t[-1] * 1e3:.0f} ms, when its shaft meets the AMB air gap and the drop ends) to "
     f"{y1[-1] * 1e3:.3f} mm on the 0.88 mm ring (no support: {peaks['rigid']['max_y_TDB1_m'] * 1e3:.3f} mm): "
     f"the static sag alone, half the rotor weight over $K_s$, is {sag[0] * 1e6:.0f} µm and {sag[-1] * 1e6:.0f} µm. "
     "The paper's table instead shows the same 0.12 mm for every ring and 0.11 → 0.10 mm in $x$, barely above "
@@ -300,11 +310,14 @@ assert max(table["Cs1"].mean(), table["Cs2"].mean()) < table["no support"].mean(
 
 # %%
 travel = {s: max(peaks[s]["max_r_TDB1_m"], peaks[s]["max_r_TDB2_m"]) for s in ("design1", "design2", "design3", "design4", "design5")}
-assert travel["design1"] > 2 * gap and travel["design5"] < 2 * gap
-inside = [s for s, v in travel.items() if v < 2 * gap]
+# a drop ends where the shaft reaches the AMB air gap at an AMB node (DropResult.stopped)
+assert "design1" in ended and travel["design5"] < 2 * gap
+inside = [s for s, v in travel.items() if v < 2 * gap and s not in ended]
 display(Markdown(f"Inside the AMB gap here: {', '.join(inside)} "
-                 f"(Ks ≥ {resolve_support(m, inside[0]).stiffness_N_m:.3g} N/m).\n\n" + "| design | max radial travel [mm] | inside the AMB gap (0.2 mm)? |\n|---|---|---|\n" + "\n".join(
-    f"| {s} | {v * 1e3:.3f} | {'yes' if v < 2 * gap else 'no'} |" for s, v in travel.items())))
+                 f"(Ks ≥ {resolve_support(m, inside[0]).stiffness_N_m:.3g} N/m).\n\n"
+                 "| design | max radial travel at the TDBs [mm] | inside the AMB gap (0.2 mm)? |\n|---|---|---|\n"
+                 + "\n".join(f"| {s} | {v * 1e3:.3f} | {'no: ' + ended[s] if s in ended else ('yes' if v < 2 * gap else 'no')} |"
+                              for s, v in travel.items())))
 
 # %% [markdown]
 # ## Exercises
