@@ -176,9 +176,8 @@ assert sorted(p.name for p in ex.exported.iterdir()) == ["case.toml", "figure.pn
 #
 # `python -m rotordrop app` serves the explorer alone (no code, no notebook around it) with Voila
 # on http://127.0.0.1:8866/; `--port` picks another port. This is what it looks like in a browser
-# (headless Chromium):
-#
-# ![the explorer app](../figures/fig10_explorer_app.png)
+# (headless Chromium, `figures/fig10_explorer_app.png`):
 
 # %%
+display(Image(filename=str(FIG / "fig10_explorer_app.png"), width=900))
 ex.close()

@@ -18,10 +18,11 @@ def main(argv=None) -> int:
         p = sub.add_parser(name, help=cli.HELP[name])
         add_args(p)
     args = parser.parse_args(argv)
+    from .book_html import BookBuildError
     from .drop.result import SimulationError
     try:
         return cli.COMMANDS[args.command][1](args) or 0
-    except SimulationError as exc:      # numerical failure: its reason and time, one line
+    except (SimulationError, BookBuildError) as exc:   # numerical failure (reason and time), a failed book
         print(f"error: {exc}", file=sys.stderr)
         return 2
     except ValueError as exc:

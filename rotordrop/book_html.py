@@ -31,6 +31,10 @@ _CSS_URL = re.compile(r"url\(\s*[\"']?\s*((?:https?:)?//[^)\"']*)", re.I)
 _CSS_IMPORT = re.compile(r"@import\s+[\"']((?:https?:)?//[^\"']*)", re.I)
 
 
+
+class BookBuildError(RuntimeError):
+    """The book did not build (a Sphinx warning under ``strict``, a missing page, a remote load)."""
+
 def _write_if_changed(path: Path, data: bytes) -> bool:
     if path.exists() and path.read_bytes() == data:
         return False
@@ -90,14 +94,14 @@ def build(out=None, strict: bool = True, progress=print) -> dict:
     # collector and trips over dead weak references left by whatever ran before (the test suite)
     status = subprocess.run([sys.executable, "-m", "sphinx", *argv]).returncode
     if status != 0:
-        raise RuntimeError(f"book: sphinx-build failed with status {status} (warnings are errors); "
+        raise BookBuildError(f"book: sphinx-build failed with status {status} (warnings are errors); "
                            "see the messages above")
     index = out / "index.html"
     if not index.exists():
-        raise RuntimeError(f"book: {index} was not written")
+        raise BookBuildError(f"book: {index} was not written")
     remote = remote_loads(out)
     if remote:
-        raise RuntimeError(f"book: pages load remote resources: {remote[:5]}")
+        raise BookBuildError(f"book: pages load remote resources: {remote[:5]}")
     return {"index": str(index), "stage_s": t_stage, "total_s": time.perf_counter() - t0,
             "vendor_bytes": fetched}
 
