@@ -110,7 +110,8 @@ def sweep_parallel_speedup(n_cases=16, t_end_s=0.05, workers=2) -> dict:
     before it is reported alongside: on a shared machine other processes take cores too).
 
     Each leg is ``run_sweep`` end to end: pool start, the drops, moving the results back and
-    writing the store.
+    writing the store. The CPU seconds of both legs (``sweep_*_cpu_s``, workers included) show
+    what the pool itself costs, whatever else the machine is running.
     """
     import math
     import os
@@ -121,18 +122,21 @@ def sweep_parallel_speedup(n_cases=16, t_end_s=0.05, workers=2) -> dict:
     warm_up()
     cases = [DropCase(t_end_s=t_end_s, drop_phase_rad=2 * math.pi * i / n_cases) for i in range(n_cases)]
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
-    walls = {}
+    walls, cpu = {}, {}
     for n in (1, workers):
         with tempfile.TemporaryDirectory() as store:
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), os.times()
             rep = run_sweep(cases, store, workers=n, progress=False, warm=False)
             walls[n] = time.perf_counter() - t0
+            c1 = os.times()                  # this process plus its reaped workers
+            cpu[n] = sum(getattr(c1, f) - getattr(c0, f) for f in ("user", "system", "children_user",
+                                                                    "children_system"))
             if rep.failed or rep.computed != n_cases:
                 raise RuntimeError(f"sweep bench: {rep.failed} of {n_cases} drops failed")
     return {"sweep_parallel_speedup": walls[1] / walls[workers], "sweep_cases": n_cases,
             "sweep_case_t_end_s": t_end_s, "sweep_workers": workers, "sweep_serial_wall_s": walls[1],
             "sweep_parallel_wall_s": walls[workers], "sweep_start_method": start_method(),
-            "sweep_load_average_1min": load}
+            "sweep_load_average_1min": load, "sweep_serial_cpu_s": cpu[1], "sweep_parallel_cpu_s": cpu[workers]}
 
 
 def run_bench(t_end_s=1.0, repeats=3, baseline_window_s=0.012, machine=None) -> dict:
