@@ -359,7 +359,7 @@ assert np.all(Fc[late].mean(axis=0) > W_b) and np.allclose(Fc[late].mean(axis=0)
 E = ref.energy
 E_rot_lost = 0.5 * J_p * (omega0 ** 2 - ref.rotor_speed_rad_s ** 2)
 E_races = 0.5 * J_i * np.sum(ref.race_speed_rad_s ** 2, axis=1)
-fig, axs = plt.subplots(1, 2, figsize=(13, 4.5))
+fig, axs = plt.subplots(1, 3, figsize=(16, 4.5))
 ax = axs[0]
 ax.plot(t, E_rot_lost, "k", label="rotor spin energy lost")
 ax.plot(t, E_races, label="spin energy of both races")
@@ -368,21 +368,23 @@ ax.set_xlabel("t [s]")
 ax.set_ylabel("energy [J]")
 ax.set_title("spin: half goes into the races, half into heat")
 ax.legend()
-ax = axs[1]
-lat = {"gravity potential released": -E["gravity_potential"],
-       "axial thrust work (rotor pushed onto the face)": E["work_thrust"],
-       "unbalance work": E["work_unbalance"],
-       "kinetic (lateral + axial)": E["kinetic"],
-       "rotor strain": E["rotor_strain"], "contact + ball-set strain": E["contact_strain"] + E["ball_strain"],
-       "dissipated by damping (modal + axial face)": E["dissipated_damping"],
-       "friction on the quasi-static race's translation": E["friction_on_race_translation"],
-       "budget residual (integration error)": E["total"] - E["total"][0]}
-for name, val in lat.items():
-    ax.plot(t, val * 1e3, lw=0.8, label=name)
-ax.set_xlabel("t [s]")
-ax.set_ylabel("energy [mJ]")
-ax.set_title(f"lateral and axial: gravity releases only tens of mJ ($mgc$ = {m.rotor.mass_kg * G_ACC * gap * 1e3:.1f} mJ across the gap)")
-ax.legend(fontsize=8, loc="center right")
+sources = {"gravity potential released": -E["gravity_potential"],
+           "axial thrust work (rotor pushed onto the face)": E["work_thrust"],
+           "unbalance work": E["work_unbalance"]}
+sinks = {"kinetic (lateral + axial)": E["kinetic"],
+         "rotor strain": E["rotor_strain"], "contact + ball-set strain": E["contact_strain"] + E["ball_strain"],
+         "dissipated by damping (modal + axial face)": E["dissipated_damping"],
+         "friction on the quasi-static race's translation": E["friction_on_race_translation"],
+         "budget residual (integration error)": E["total"] - E["total"][0]}
+for ax, curves, title in ((axs[1], sources, f"lateral and axial energy in: tens of mJ ($mgc$ = "
+                           f"{m.rotor.mass_kg * G_ACC * gap * 1e3:.1f} mJ across the gap)"),
+                          (axs[2], sinks, "where it is: stored, dissipated, and the residual")):
+    for name, val in curves.items():
+        ax.plot(t, val * 1e3, lw=0.8, label=name)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("energy [mJ]")
+    ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=8, loc="best")
 fig.tight_layout()
 fig.savefig(FIG / "fig06_energy.png", dpi=120)
 residual = np.max(np.abs(E["total"] - E["total"][0]))
@@ -413,8 +415,9 @@ assert abs(E["friction_on_race_translation"][-1]) < 0.05 * E_fall_total
 # static share $m_b$ of the rotor mass, the share that beam statics gives from the centre of
 # mass. All of $\tfrac12 m_b v^2$ must go into the Hertzian springs in series: the contact of
 # Eq. 5 ($F_n \propto \delta^{3/2}$ at small $\delta$) and the ball set of Eqs. 14–20
-# ($Q_j \propto \delta_j^{3/2}$). The peak force is then where the stored energy
-# $V(F) = V_c(\delta_c(F)) + V_b(d(F))$ equals that kinetic energy. Both strain energies come in
+# ($Q_j \propto \delta_j^{3/2}$). Gravity keeps working while the springs compress, by
+# $m_b g\,(\delta_c + d)$, so the peak force is where the stored energy
+# $V(F) = V_c(\delta_c(F)) + V_b(d(F))$ equals $\tfrac12 m_b v^2 + m_b g\,(\delta_c(F) + d(F))$. Both strain energies come in
 # closed form from `rotordrop.drop.energy`, and the ball-set deflection from
 # `bearing.static_deflection`. The loads that stay on are small beside this: the weight
 # $m g$ = 314 N and the unbalance $m e\omega^2$ = 142 N.
@@ -430,7 +433,10 @@ db_tab = -np.array([bearing.static_deflection(b, float(F))[1] for F in F_tab])
 V_tab = (contact_potential_energy(dc_tab, m.contact.E_Pa, m.contact.contact_length_m, gap)
          + ball_set_potential_energy(np.zeros_like(db_tab), -db_tab, bearing.SYMMETRIC_CAGE_ANGLE, b.n_balls,
                                      k_rb, b.radial_clearance_m))
-F_est = np.interp(E_fall, V_tab, F_tab)
+# energy left to store at force F: V(F) - m_b g (delta_c + d); increasing once F exceeds the weight share
+F_est = np.array([np.interp(E_fall[k], (V_tab - m_b[k] * G_ACC * (dc_tab + db_tab))[F_tab > 2 * W_b[k]],
+                            F_tab[F_tab > 2 * W_b[k]]) for k in range(2)])
+F_est_no_gravity = np.interp(E_fall, V_tab, F_tab)
 y_series = lambda F: gap + np.interp(F, F_tab, dc_tab + db_tab)          # noqa: E731  shaft y at force F
 V_of = lambda F: np.interp(F, F_tab, V_tab)                              # noqa: E731
 assert abs(F_u - 142.0) < 0.5 and abs(m_paper * G_ACC - 314.0) < 0.5
@@ -459,7 +465,8 @@ display(Markdown(f"""
 | unbalance share $m_b e\\omega^2$ [N] | {fmt2(m_b * m.operation.eccentricity_m * omega0 ** 2)} |
 | impact speed $\\sqrt{{2gc}}$ [mm/s] | {v_imp * 1e3:.1f} | {v_imp * 1e3:.1f} |
 | impact energy $\\tfrac12 m_b v^2$ [mJ] | {fmt2(E_fall * 1e3, '{:.1f}')} |
-| **estimate**: series-spring force storing that energy [N] | {fmt2(F_est)} |
+| **estimate**: series-spring force storing that energy and gravity's work during the compression [N] | {fmt2(F_est)} |
+| the same without gravity's work [N] | {fmt2(F_est_no_gravity)} |
 | sim: rigid rotor ($n$ = 2), no friction, no unbalance, first impact [N] | {fmt2(first_rig)} |
 | sim: flexible rotor, no friction, no unbalance, first impact [N] | {fmt2(first_flx)} |
 | sim: reference drop, first impact [N] | {fmt2([f[0] for f in first])} |
@@ -467,6 +474,8 @@ display(Markdown(f"""
 | sim: peak over 0.25 s, 8 unbalance phases, min–max [N] | {ph_peak[:, 0].min():.0f}–{ph_peak[:, 0].max():.0f} | {ph_peak[:, 1].min():.0f}–{ph_peak[:, 1].max():.0f} |
 | synchronous whirl around the whole clearance, $m_b c\\,\\omega^2$ [N] | {fmt2(m_b * gap * omega0 ** 2)} |
 """))
+print("rigid-rotor first impact / estimate: " + " / ".join(f"{q:.3f}" for q in np.array(first_rig) / F_est)
+      + "   (without gravity's work: " + " / ".join(f"{q:.3f}" for q in np.array(first_rig) / F_est_no_gravity) + ")")
 # the rigid rotor lands where the estimate says (within the pitch coupling of two simultaneous impacts)
 assert np.all(np.abs(np.array(first_rig) / F_est - 1) < 0.25)
 # rotor flexibility softens the first impact: the journal decelerates before the rest of the rotor does
@@ -475,8 +484,9 @@ assert np.all(np.array(first_flx) < 0.75 * np.array(first_rig))
 assert np.all(ph_peak > 0.5 * F_est) and np.all(ph_peak < 1.2 * F_est) and ph_peak.max() < 3e3
 
 # %% [markdown]
-# The rigid rotor's first impact agrees with the hand estimate at the rear bearing. The front
-# one comes out 17 % higher: two simultaneous impacts on a rotor that can also pitch do not
+# The rigid rotor's first impact agrees with the hand estimate to the difference the next line
+# prints: gravity's work during the compression adds a good part of it (compare the two estimate
+# rows), and the rest is two simultaneous impacts on a rotor that can also pitch, which do not
 # split the mass exactly by statics. The **flexible** rotor hits only half to two thirds as hard. Its
 # first bending mode (531 Hz free-free) is slower than the ~1 ms impact, so the journal stops
 # before the rest of the rotor feels it, and part of the energy goes into bending. Friction and
