@@ -8,9 +8,9 @@ first use of ``DropCase``/``simulate`` so that ``import rotordrop`` stays fast.
 >>> rotordrop.load_machine().rotor.n_nodes
 73
 """
+from ._version import __version__
 from .params import Material, load_machine, load_paper_results
 
-__version__ = "0.1.0"
 __all__ = ["Material", "load_machine", "load_paper_results", "DropCase", "DropResult",
            "SimulationError", "simulate", "load_case", "__version__"]
 

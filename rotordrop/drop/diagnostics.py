@@ -31,7 +31,9 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .result import IMPACT_WINDOW_S, DropResult, refined_peak
+from .peaks import (IMPACT_WINDOW_S, _check_positive, _check_result, _check_tdb, impact_peak,
+                    refined_peak)
+from .result import DropResult
 
 __all__ = ["LABELS", "WHIRL_RATIO_MIN", "WHIRL_REVOLUTIONS_MIN", "WHIRL_CONTACT_FRACTION_MIN",
            "ROLLING_CONTACT_FRACTION_MIN", "ROLLING_SLIP_TOL_M_S", "Classification", "ContactEvent",
@@ -126,36 +128,6 @@ class SpeedLoss(NamedTuple):
     (None for a rotor that starts at rest)."""
     loss_rad_s: float
     fraction: float | None
-
-
-def _check_result(result) -> int:
-    """Number of samples of ``result``, after checking it is a history the diagnostics can read."""
-    t = np.asarray(result.t)
-    n = t.shape[0] if t.ndim == 1 else -1
-    if n < 2:
-        raise ValueError(f"result.t has shape {t.shape}; diagnostics need a history of shape (n,) "
-                         "with n >= 2 samples")
-    if not np.all(np.diff(t) > 0):
-        raise ValueError("result.t must be strictly increasing (one row per accepted step)")
-    for name, shape in (("contact_force_N", (n, 2)), ("displacement_m", (n, 2, 2)),
-                        ("outer_race_m", (n, 2, 2)), ("rotor_speed_rad_s", (n,))):
-        got = np.shape(getattr(result, name))
-        if got != shape:
-            raise ValueError(f"result.{name} has shape {got}; expected {shape} for {n} samples")
-    return n
-
-
-def _check_tdb(b) -> int:
-    if isinstance(b, bool) or not isinstance(b, (int, np.integer)) or b not in (0, 1):
-        raise ValueError(f"b = {b!r} is not a TDB index; accepted: 0 (TDB1) or 1 (TDB2)")
-    return int(b)
-
-
-def _check_positive(name: str, value) -> float:
-    if not isinstance(value, (int, float, np.integer, np.floating)) or not math.isfinite(value) \
-            or value <= 0:
-        raise ValueError(f"{name} = {value!r} must be a finite number > 0")
-    return float(value)
 
 
 def _window(t: np.ndarray) -> np.ndarray:
@@ -275,42 +247,6 @@ def classify(result) -> Classification:
         mean_orbit_radius_m=tuple(i["mean_orbit_radius_m"] for i in ind),
         window_start_s=float(np.asarray(result.t)[_window(np.asarray(result.t))][0]),
     )
-
-
-def impact_peak(result, window_s: float = IMPACT_WINDOW_S) -> np.ndarray:
-    """Peak contact force per TDB over ``[t[0], window_s]``, refined between steps [N].
-
-    The one definition of "impact peak" (``DropResult.impact_peaks`` calls it).
-
-    Parameters
-    ----------
-    result : DropResult
-    window_s : float
-        End of the impact window [s], > 0; default ``IMPACT_WINDOW_S``.
-
-    Returns
-    -------
-    ndarray, shape (2,)
-        Per-TDB peak force [N] (0 where the TDB had no contact in the window).
-
-    Examples
-    --------
-    A 1 kN half-sine impact sampled every 0.5 ms over its 2.7 ms (the samples miss the top by
-    1.5 %, the refined peak by 0.1 %), and a 2 kN one after the window:
-
-    >>> t = np.linspace(0.0, 0.1, 201)
-    >>> f = np.where(t <= 2.7e-3, 1e3 * np.sin(np.pi * t / 2.7e-3), 0.0)
-    >>> f = np.where((t > 0.06) & (t < 0.07), 2e3, f)
-    >>> r = synthetic_result(t, np.zeros((t.size, 2)), f, 1885.0)
-    >>> f[t <= 0.05].max().round(1), impact_peak(r).round(1)
-    (np.float64(984.8), array([998.9, 998.9]))
-    """
-    _check_result(result)
-    window_s = _check_positive("window_s", window_s)
-    t = np.asarray(result.t, dtype=float)
-    sel = t <= window_s
-    force = np.asarray(result.contact_force_N, dtype=float)
-    return np.array([refined_peak(t[sel], force[sel, b])[1] for b in range(2)])
 
 
 #: averaging width that removes the 10-20 kHz ring mode of an inner race with mass

@@ -7,12 +7,9 @@ from pathlib import Path
 
 import numpy as np
 
+from .peaks import IMPACT_WINDOW_S, impact_peak, refined_peak
+
 __all__ = ["DropResult", "SimulationError", "refined_peak", "IMPACT_WINDOW_S"]
-
-#: the impact phase of a drop: the fall, the first impact and the rebounds before the bouncing
-#: turns chaotic (two runs of any tolerance part after ~40 ms, notebook 06)
-IMPACT_WINDOW_S = 0.05
-
 
 class SimulationError(RuntimeError):
     """The integration failed; ``t`` is where, ``reason`` what, ``partial`` the history so far."""
@@ -22,34 +19,6 @@ class SimulationError(RuntimeError):
         self.t = t
         self.reason = reason
         self.partial = partial
-
-
-def refined_peak(t: np.ndarray, f: np.ndarray) -> tuple:
-    """Largest value of a sampled smooth signal, refined by a parabola through the top 3 samples.
-
-    The recorded steps straddle a contact-force peak; the vertex of the interpolating parabola
-    recovers the peak to third order in the step size instead of second.
-
-    >>> t = np.linspace(0, 1, 12); f = np.sin(np.pi * t)
-    >>> round(float(f.max()), 4), round(refined_peak(t, f)[1], 4)
-    (0.9898, 1.0)
-    """
-    k = int(np.argmax(f))
-    if k == 0 or k == len(f) - 1 or f[k] <= 0:
-        return float(t[k]), float(f[k])
-    t0, t1, t2 = t[k - 1], t[k], t[k + 1]
-    f0, f1, f2 = f[k - 1], f[k], f[k + 1]
-    d1 = (f1 - f0) / (t1 - t0)
-    d2 = (f2 - f1) / (t2 - t1)
-    c = (d2 - d1) / (t2 - t0)
-    if c >= 0:
-        return float(t1), float(f1)
-    b = d1 - c * (t0 + t1)
-    tv = -b / (2 * c)
-    if not t0 <= tv <= t2:
-        return float(t1), float(f1)
-    fv = f0 + d1 * (tv - t0) + c * (tv - t0) * (tv - t1)
-    return float(tv), float(max(fv, f1))
 
 
 @dataclass
@@ -88,8 +57,7 @@ class DropResult:
 
     def impact_peaks(self, window_s: float = IMPACT_WINDOW_S) -> np.ndarray:
         """Peak contact force per TDB [N] over the first ``window_s`` (the impact phase), refined
-        between steps: ``drop.diagnostics.impact_peak``, the one definition."""
-        from .diagnostics import impact_peak  # deferred: diagnostics imports this module
+        between steps: ``drop.peaks.impact_peak``, the one definition."""
         return impact_peak(self, window_s)
 
     def peaks(self) -> dict:

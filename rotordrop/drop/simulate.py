@@ -30,7 +30,7 @@ def _versions() -> dict:
     import numba
     import scipy
 
-    from .. import __version__
+    from .._version import __version__
     return {"rotordrop": __version__, "numpy": np.__version__, "scipy": scipy.__version__,
             "numba": numba.__version__, "python": platform.python_version()}
 

@@ -4,7 +4,7 @@ r"""Assembled rotor: shaft elements, rigid disks, linear bearings (paper 2.2, Eq
 in ``rotordrop.fe.element``) of :math:`M\ddot q + (C + \Omega G)\dot q + K q = f` and solves its
 state-space eigenproblem for damped natural frequencies, mode shapes with forward/backward whirl
 and the Campbell diagram. ``C`` holds only the bearing damping; modal damping of the flexible
-modes is added in modal coordinates (``rotordrop.fe.modal.modal_damping``).
+modes is added in modal coordinates (``rotordrop.fe.reduction.modal_damping``).
 
 >>> from rotordrop.fe import textbook_rotor
 >>> r = textbook_rotor()
@@ -23,6 +23,7 @@ import scipy.linalg as sla
 from ..params import Material
 from ..validation import check_choice, check_int, check_real
 from .element import section_properties, shaft_element
+from .reduction import modal_reduction
 
 __all__ = ["Disk", "LinearBearing", "Rotor", "Modes", "CampbellResult", "amb_bearings",
            "textbook_rotor", "DOF_NAMES"]
@@ -248,7 +249,6 @@ class Rotor:
                 cho = sla.cho_factor(self.M)
                 mats = tuple(sla.cho_solve(cho, X) for X in (self.K, self.C, self.G)) + (None,)
             else:
-                from .modal import modal_reduction   # modal builds on this module
                 b = modal_reduction(self, n_basis)
                 mats = (b.K, b.phi.T @ self.C @ b.phi, b.G, b.phi)
             self._state_cache[key] = mats

@@ -1,0 +1,77 @@
+"""The package's layering: no module imports itself back, even through a deferred import."""
+import ast
+from pathlib import Path
+
+import rotordrop
+
+PACKAGE = Path(rotordrop.__file__).parent
+
+
+def _import_graph() -> dict:
+    """``{module: set of rotordrop modules it imports}``, imports inside functions included."""
+    mods = {}
+    for path in PACKAGE.rglob("*.py"):
+        parts = ["rotordrop", *path.relative_to(PACKAGE).with_suffix("").parts]
+        if parts[-1] == "__init__":
+            parts = parts[:-1]
+            pkg = parts
+        else:
+            pkg = parts[:-1]
+        mods[".".join(parts)] = (path, pkg)
+    graph = {}
+    for name, (path, pkg) in mods.items():
+        edges = set()
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Import):
+                edges.update(a.name for a in node.names)
+            elif isinstance(node, ast.ImportFrom):
+                if node.level:
+                    base = pkg[: len(pkg) - node.level + 1]
+                    mod = ".".join(base + ([node.module] if node.module else []))
+                else:
+                    mod = node.module or ""
+                for a in node.names:
+                    edges.add(f"{mod}.{a.name}" if f"{mod}.{a.name}" in mods else mod)
+        graph[name] = {e for e in edges if e in mods and e != name}
+    return graph
+
+
+def _cycles(graph: dict) -> list:
+    """Strongly connected components with more than one module (Tarjan)."""
+    index, low, stack, on_stack, out = {}, {}, [], set(), []
+
+    def visit(v):
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on_stack.add(v)
+        for w in graph[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on_stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on_stack.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                out.append(sorted(comp))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return out
+
+
+def test_the_checker_sees_a_cycle():
+    assert _cycles({"a": {"b"}, "b": {"a"}, "c": set()}) == [["a", "b"]]
+
+
+def test_no_import_cycle_in_the_package():
+    graph = _import_graph()
+    assert "rotordrop.fe.reduction" in graph["rotordrop.fe.rotor"]
+    assert _cycles(graph) == []
