@@ -28,7 +28,8 @@ from .validation import check_choice, check_int, check_keys, check_real
 __all__ = [
     "DATA_DIR", "GRAVITY_M_S2", "Material", "DiskParams", "RotorParams", "OperationParams", "ContactParams",
     "BearingParams", "ThrustParams", "LifeParams", "ToleranceRing", "SupportConfig", "Machine",
-    "load_machine", "load_paper_results", "load_tolerance_rings", "load_supports",
+    "load_machine", "load_paper_results", "load_tolerance_rings", "load_supports", "read_toml",
+    "machine_from_dict",
 ]
 
 DATA_DIR = Path(__file__).resolve().parent.parent / "data"
@@ -517,7 +518,14 @@ def _build(cls, table: dict, where: str, extra_ok=()):
         raise ValueError(f"{where}: {exc}") from None
 
 
-def _read_toml(path: Path) -> dict:
+def read_toml(path) -> dict:
+    """The parsed TOML file at ``path``; a missing, malformed or non-UTF-8 file is a ``ValueError``
+    that names the file (the loaders here, ``drop.case`` and ``sweep`` read through it).
+
+    >>> read_toml(DATA_DIR / "supports.toml")["rigid"]["kind"]
+    'rigid'
+    """
+    path = Path(path)
     try:
         with open(path, "rb") as fh:
             return tomllib.load(fh)
@@ -564,7 +572,7 @@ def load_supports(path=None, rings=None) -> dict:
     """``data/supports.toml`` as ``{name: SupportConfig}``; a ``ring`` must name a design of
     ``rings`` (default: the bundled Table 5, ``load_tolerance_rings()``)."""
     path = Path(path) if path else DATA_DIR / "supports.toml"
-    raw = _read_toml(path)
+    raw = read_toml(path)
 
     def parse():
         designs = rings if rings is not None else load_tolerance_rings()
@@ -679,13 +687,13 @@ def machine_from_dict(raw: dict, where: str = "machine", supports=None, rings=No
 def load_machine(path=None) -> Machine:
     """Load a machine TOML (the bundled paper machine ``data/machine.toml`` by default)."""
     path = Path(path) if path else DATA_DIR / "machine.toml"
-    return machine_from_dict(_read_toml(path), str(path))
+    return machine_from_dict(read_toml(path), str(path))
 
 
 def load_paper_results(path=None) -> dict:
     """Every scalar the paper quotes: ``{id: {"value", "unit", "where"}}``."""
     path = Path(path) if path else DATA_DIR / "paper_results.toml"
-    raw = _read_toml(path)
+    raw = read_toml(path)
 
     def parse():
         for key, row in raw.items():

@@ -62,7 +62,7 @@ from pathlib import Path
 from .cache import (_KEY, StoreError, case_key, engine_fingerprint, file_digest, load_verified, read_row,
                     result_path, result_row, simulate_pinned, verify_result, write_bytes_atomic, write_row)
 from .drop import DropCase, load_case
-from .params import _read_toml
+from .params import read_toml
 from .validation import check_int, check_keys
 
 __all__ = ["grid", "load_grid", "run_sweep", "SweepReport", "load_summary", "write_csv",
@@ -154,7 +154,7 @@ def load_grid(path) -> tuple:
     Every case is built and validated here, so a bad value is reported before anything runs.
     """
     path = Path(path)
-    raw = _read_toml(path)
+    raw = read_toml(path)
     try:
         check_keys(str(path), raw, {"sweep", "base", "grid", "cases"}, required=())
         head = raw.get("sweep", {})
