@@ -55,6 +55,7 @@ from IPython.display import Markdown, display
 
 from rotordrop import contact
 from rotordrop.params import load_machine
+from rotordrop.units import rpm_to_rad_s
 
 ROOT = Path.cwd().parent
 FIG = ROOT / "figures"
@@ -166,7 +167,7 @@ assert ratio_1um < 0.5 and 0.75 <= ratio_10um < 1.0
 
 # %%
 muk, mus, vreg = cp.mu_kinetic, cp.mu_static, cp.slip_velocity_reg_m_s
-v_surface = m.operation.speed_rpm * 2 * math.pi / 60 * Rs
+v_surface = rpm_to_rad_s(m.operation.speed_rpm) * Rs
 v = np.linspace(-6 * vreg, 6 * vreg, 1201)
 
 fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4))
@@ -205,7 +206,7 @@ assert np.max(np.abs(contact.friction_curve(vw, muk, mus, vreg))) <= mus
 # tangential part opposes the slip — with the paper's Eqs. 2–3 written with the signed values.
 
 # %%
-omega = m.operation.speed_rpm * 2 * math.pi / 60
+omega = rpm_to_rad_s(m.operation.speed_rpm)
 lines = []
 for psi_deg in range(0, 360, 45):
     psi = math.radians(psi_deg)

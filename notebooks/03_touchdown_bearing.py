@@ -54,6 +54,7 @@ from scipy.optimize import brentq
 
 from rotordrop import bearing
 from rotordrop.params import load_machine, load_paper_results
+from rotordrop.units import rpm_to_rad_s
 
 ROOT = Path.cwd().parent
 FIG = ROOT / "figures"
@@ -141,7 +142,7 @@ dx, dy = bearing.static_deflection(brg, W, phase)
 theta, Q = bearing.ball_loads(dx, dy, phase, brg.n_balls, k_rb, brg.radial_clearance_m)
 fx, fy, kxx, kxy, kyy, qmax = bearing.ball_set_force_stiffness(dx, dy, phase, brg.n_balls, k_rb,
                                                                 brg.radial_clearance_m)
-omega = m.operation.speed_rpm * 2 * math.pi / 60
+omega = rpm_to_rad_s(m.operation.speed_rpm)
 wc = bearing.cage_speed(omega, 0.0, brg.ball_diameter_m, brg.pitch_diameter_m, math.radians(brg.contact_angle_deg))
 
 fig = plt.figure(figsize=(10, 4))

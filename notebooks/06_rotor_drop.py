@@ -39,6 +39,7 @@ from rotordrop.drop.result import refined_peak
 from rotordrop.fe import Rotor, n_modes_for_cutoff, planar_frequencies
 from rotordrop.life import dynamic_load_rating
 from rotordrop.params import load_machine
+from rotordrop.units import rpm_to_rad_s
 
 ROOT = Path.cwd().parent
 FIG = ROOT / "figures"
@@ -52,7 +53,7 @@ G_ACC = 9.80665
 gap = m.operation.air_gap_m
 R_s = m.rotor.shaft_radius_at_tdb_m
 R_i = R_s + gap
-omega0 = m.operation.speed_rpm * 2 * math.pi / 60
+omega0 = rpm_to_rad_s(m.operation.speed_rpm)
 J_p = rotor.polar_inertia_kg_m2
 J_i = b.inner_race_inertia_kg_m2
 k_rb = bearing.ball_set_stiffness_constant(b)

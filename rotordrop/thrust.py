@@ -66,6 +66,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .units import RAD_S_PER_RPM
 from .validation import check_int, check_real
 
 __all__ = [
@@ -74,7 +75,7 @@ __all__ = [
     "axial_contact_force", "steady_axial_position", "first_impact_peak_force", "seal_radius_sensitivity",
 ]
 
-RPM = 2.0 * math.pi / 60.0
+RPM = RAD_S_PER_RPM               # rad/s per rpm (``rotordrop.units``)
 MAX_SPEED_RAD_S = 2e5 * RPM        # the range OperationParams accepts
 DEFAULT_N = 1000                   # annuli per face: midpoint error ~5e-8 of the face force
 

@@ -16,12 +16,12 @@ ValueError: DropCase.t_end_s = -1.0 is outside the accepted range (0, 20] (every
 from __future__ import annotations
 
 import dataclasses
-import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..params import DATA_DIR, Machine, _read_toml, load_machine, machine_from_dict
+from ..params import DATA_DIR, Machine, load_machine, machine_from_dict, read_toml
 from ..support import check_static_sag
+from ..units import rpm_to_rad_s
 from ..validation import check_choice, check_int, check_keys, check_real
 
 __all__ = ["DropCase", "load_case", "DEFAULT_MODES_PER_PLANE"]
@@ -209,7 +209,7 @@ class DropCase:
 
     @property
     def omega0_rad_s(self) -> float:
-        return self.speed_rpm * 2.0 * math.pi / 60.0
+        return rpm_to_rad_s(self.speed_rpm)
 
     def as_dict(self) -> dict:
         """Every field but the machine, plus the machine's file path (for result metadata)."""
@@ -267,8 +267,8 @@ def load_case(path, **overrides) -> DropCase:
     Eq. 21), stored as ring ``NAME_ring`` like ``rotordrop.sweep.with_support`` does.
     """
     path = Path(path)
-    raw = _read_toml(path)
-    base = _read_toml(DATA_DIR / "machine.toml")
+    raw = read_toml(path)
+    base = read_toml(DATA_DIR / "machine.toml")
     try:
         case_fields = dict(raw.pop("case", {}))
         check_keys("[case]", case_fields, _CASE_FIELDS, required=())

@@ -8,12 +8,12 @@ from __future__ import annotations
 import numpy as np
 
 from .. import plots
+from ..units import RAD_S_PER_RPM
 from .readout import instant
 
 __all__ = ["explorer_figure", "PINNED_STYLE"]
 
 PINNED_STYLE = {"color": "0.55", "ls": "--", "lw": 0.8}
-_RPM = 60.0 / (2.0 * np.pi)
 
 
 #: most samples drawn per trace: a 1 s drop records ~26k steps, far more than the pixels
@@ -106,9 +106,9 @@ def explorer_figure(case, result, fig=None, *, numbers=None, pinned=None, band=N
     axs[1, 0].legend(loc="upper right")
     plots.speeds(result, ax=axs[1, 1])
     if pinned is not None:
-        axs[1, 1].plot(pinned.t, pinned.rotor_speed_rad_s * _RPM, **PINNED_STYLE, label="pinned rotor")
+        axs[1, 1].plot(pinned.t, pinned.rotor_speed_rad_s / RAD_S_PER_RPM, **PINNED_STYLE, label="pinned rotor")
         for b in range(2):
-            axs[1, 1].plot(pinned.t, pinned.race_speed_rad_s[:, b] * _RPM, **PINNED_STYLE)
+            axs[1, 1].plot(pinned.t, pinned.race_speed_rad_s[:, b] / RAD_S_PER_RPM, **PINNED_STYLE)
         axs[1, 1].legend(loc="best", fontsize=8)
     axs[1, 1].set_title("spin speeds" + (" (dashed: pinned run)" if pinned is not None else ""))
     if t_s is not None:

@@ -32,7 +32,7 @@ import numpy as np
 from ..cache import cache_dir
 from ..drop import DropCase
 from ..drop.result import IMPACT_WINDOW_S
-from ..params import DATA_DIR
+from ..params import DATA_DIR, load_paper_results
 from . import row
 
 SUPPORTS = ("rigid", "design1", "design2", "design3", "design4", "design5", "Cs1", "Cs2")
@@ -91,7 +91,9 @@ def rows(machine) -> list:
     at0 = by_support(rep)
     peaks = {s: rep.rows[at0[s]] for s in SUPPORTS}
     out = []
-    paper = {"rigid": (1.807e4, 1.419e4), "Cs1": (1.798e4, 1.403e4), "Cs2": (1.645e4, 1.353e4)}
+    pr = load_paper_results()
+    paper = {name: tuple(pr[f"peak_Fc_{tag}_{key}"]["value"] for tag in ("TDB1", "TDB2"))
+             for name, key in (("rigid", "nosupport_fig12"), ("Cs1", "Cs1"), ("Cs2", "Cs2"))}
     for name in ("Cs1", "Cs2"):
         s_cfg = machine.supports[name]
         first = rep.result(at0[name]).impact_peaks()

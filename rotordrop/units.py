@@ -1,0 +1,21 @@
+"""Unit conversions used across the package and the book (SI inside; rpm at the edges).
+
+>>> round(rpm_to_rad_s(18000.0), 3), round(rad_s_to_rpm(rpm_to_rad_s(9000.0)), 9)
+(1884.956, 9000.0)
+"""
+import math
+
+__all__ = ["RAD_S_PER_RPM", "rpm_to_rad_s", "rad_s_to_rpm"]
+
+#: one revolution per minute in rad/s: 2 pi / 60
+RAD_S_PER_RPM = 2.0 * math.pi / 60.0
+
+
+def rpm_to_rad_s(speed_rpm):
+    """Spin speed [rpm] -> angular speed [rad/s] (scalars or arrays)."""
+    return speed_rpm * RAD_S_PER_RPM
+
+
+def rad_s_to_rpm(omega_rad_s):
+    """Angular speed [rad/s] -> spin speed [rpm] (scalars or arrays)."""
+    return omega_rad_s / RAD_S_PER_RPM
