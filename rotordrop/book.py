@@ -17,11 +17,55 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOK_DIR = ROOT / "notebooks"
+#: where every chapter saves its figures under a fixed name, and the summary table goes
+FIGURE_DIR = ROOT / "figures"
 CELL_TIMEOUT_S = 400
 # everything a notebook's outputs depend on besides its own text: the physics, the inputs and the
 # pinned environment (myst-nb's own cache keys on cell text only, so it would go stale)
 KEY_INPUTS = ("rotordrop", "data", "environment.txt")
 KEY_FIELD = "rotordrop_execution_key"
+
+
+def _cell(value) -> str:
+    """One table cell: None as a dash, ``|`` escaped, line breaks as spaces."""
+    text = "—" if value is None else str(value)
+    return text.replace("\\|", "|").replace("|", "\\|").replace("\r\n", " ").replace("\n", " ")
+
+
+def markdown_table(header, rows) -> str:
+    """A GitHub/MyST markdown table; every cell goes through ``str`` with ``|`` escaped, so
+    a row such as "max |y|" keeps its column count.
+
+    Parameters
+    ----------
+    header : sequence of str, length m
+    rows : iterable of sequences, each of length m (``None`` cells print as "—")
+
+    >>> print(markdown_table(["quantity", "value"], [["max |y|", 1.5], ["note", None]]), end="")
+    | quantity | value |
+    |---|---|
+    | max \\|y\\| | 1.5 |
+    | note | — |
+    """
+    header = [_cell(h) for h in header]
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for k, r in enumerate(rows):
+        cells = [_cell(c) for c in r]
+        if len(cells) != len(header):
+            raise ValueError(f"markdown_table: row {k} has {len(cells)} cells, the header {len(header)}")
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def figure_path(name: str | None = None) -> Path:
+    """``figures/name`` for a chapter's figure (the directory itself without ``name``); the
+    directory is created if missing.
+
+    >>> figure_path("fig06_fig9_displacement.png").relative_to(ROOT).as_posix()
+    'figures/fig06_fig9_displacement.png'
+    """
+    FIGURE_DIR.mkdir(parents=True, exist_ok=True)
+    return FIGURE_DIR if name is None else FIGURE_DIR / name
 
 
 def notebooks() -> list:

@@ -55,3 +55,26 @@ def test_every_chapter_01_to_08_has_hidden_exercise_solutions(book):
         assert 'id="exercises"' in page, stem
         # myst-nb folds a hide-cell cell into a closed <details> element: the solution is hidden
         assert page.count("<details") >= 2 and "hide-cell" in page, stem
+
+
+def _table_cell_counts(text: str) -> list:
+    """Cells per row of every markdown table in ``text``: one list of counts per table."""
+    import re
+    tables, current = [], []
+    for line in text.splitlines() + [""]:
+        if line.startswith("|"):
+            current.append(len(re.split(r"(?<!\\)\|", line.strip())) - 2)
+        elif current:
+            tables.append(current)
+            current = []
+    return tables
+
+
+def test_markdown_tables_render_with_one_cell_count_per_table():
+    from rotordrop.book import ROOT, markdown_table
+    assert _table_cell_counts(markdown_table(["a", "b"], [["max |y|", "x"]])) == [[2, 2, 2]]
+    for path in (ROOT / "README.md", ROOT / "figures" / "reproduction_summary.md"):
+        tables = _table_cell_counts(path.read_text())
+        assert tables, path
+        for counts in tables:
+            assert len(set(counts)) == 1, f"{path.name}: a table with rows of {sorted(set(counts))} cells"

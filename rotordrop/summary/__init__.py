@@ -11,6 +11,7 @@ import json
 import math
 from pathlib import Path
 
+from ..book import markdown_table
 from ..params import load_paper_results
 
 # Provider modules in the order of the paper; a provider not written yet is skipped by name.
@@ -50,15 +51,19 @@ def collect(machine, progress=None) -> list:
 
 
 def to_markdown(rows) -> str:
+    """The rows as a markdown table (``book.markdown_table``: ``|`` in a cell is escaped).
+
+    >>> print(to_markdown([row("x", "max |y|", "m", 2.0, paper=1.0)]), end="")
+    | id | quantity | unit | paper | ours | ours/paper | note |
+    |---|---|---|---|---|---|---|
+    | x | max \\|y\\| | m | 1 | 2 | 2 |  |
+    """
     def fmt(v):
-        return "—" if v is None else f"{v:.4g}"
-    lines = ["| id | quantity | unit | paper | ours | ours/paper | note |",
-             "|---|---|---|---|---|---|---|"]
-    for r in rows:
-        ratio = "—" if not r["paper"] else f"{r['ours'] / r['paper']:.3g}"
-        lines.append(f"| {r['id']} | {r['quantity']} | {r['unit']} | {fmt(r['paper'])} | "
-                     f"{fmt(r['ours'])} | {ratio} | {r['note']} |")
-    return "\n".join(lines) + "\n"
+        return None if v is None else f"{v:.4g}"
+    return markdown_table(["id", "quantity", "unit", "paper", "ours", "ours/paper", "note"],
+                          [[r["id"], r["quantity"], r["unit"], fmt(r["paper"]), fmt(r["ours"]),
+                            None if not r["paper"] else f"{r['ours'] / r['paper']:.3g}", r["note"]]
+                           for r in rows])
 
 
 def write(rows, out_dir) -> tuple:
