@@ -32,20 +32,17 @@
 
 # %%
 import time
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
+from rotordrop.book import figure_path
 from rotordrop.fe import (DEFAULT_CUTOFF_HZ, Rotor, amb_bearings, modal_convergence,
                           modal_reduction, n_modes_for_cutoff, planar_frequencies, shaft_element,
                           shear_coefficient)
 from rotordrop.params import load_machine
 
-ROOT = Path.cwd().parent
-FIG = ROOT / "figures"
-FIG.mkdir(exist_ok=True)
 machine = load_machine()
 rp = machine.rotor
 HZ = 1 / (2 * np.pi)
@@ -200,7 +197,7 @@ ax.set_ylabel("r [mm]")
 ax.set_title(f"Rotor model: {len(rotor.elements)} Timoshenko elements, {rotor.n_nodes} nodes, "
              f"{z[-1]:.2f} mm (to scale)")
 fig.tight_layout()
-fig.savefig(FIG / "fig01_rotor_geometry.png", dpi=150)
+fig.savefig(figure_path("fig01_rotor_geometry.png"), dpi=150)
 
 # %% [markdown]
 # ## Mass and $I_r$ against Table 2
@@ -267,7 +264,7 @@ ax.set_ylabel("x deflection (normalised)")
 ax.set_title("Free-free planar mode shapes of the paper rotor")
 ax.legend(ncol=3, fontsize=8)
 fig.tight_layout()
-fig.savefig(FIG / "fig01_free_free_modes.png", dpi=150)
+fig.savefig(figure_path("fig01_free_free_modes.png"), dpi=150)
 
 # %% [markdown]
 # Spinning, the free-free rotor keeps zero-frequency translation and backward rotation modes,
@@ -320,7 +317,7 @@ ax.set_xlim(0, sp_hz[-1])
 ax.set_title("Campbell diagram, rotor on the AMBs (k = 2 MN/m, c = 500 N s/m)")
 ax.legend(loc="upper left", fontsize=8)
 fig.tight_layout()
-fig.savefig(FIG / "fig01_campbell.png", dpi=150)
+fig.savefig(figure_path("fig01_campbell.png"), dpi=150)
 
 # %% [markdown]
 # Where does 300 Hz lie? The table lists the modes at the running speed and the 1× crossings
@@ -422,7 +419,7 @@ axs[0].legend(fontsize=7)
 axs[1].legend(fontsize=7)
 fig.suptitle("Modal-reduction convergence against the full 292-DOF model")
 fig.tight_layout()
-fig.savefig(FIG / "fig01_modal_convergence.png", dpi=150)
+fig.savefig(figure_path("fig01_modal_convergence.png"), dpi=150)
 
 i_rule = int(np.flatnonzero(ns == n_rule)[0])
 md = "| support | residual vectors | freq. error at rule n | receptance error at rule n |\n|---|---|---|---|\n"

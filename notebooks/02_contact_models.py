@@ -47,19 +47,16 @@
 
 # %%
 import math
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
 from rotordrop import contact
+from rotordrop.book import figure_path
 from rotordrop.params import load_machine
 from rotordrop.units import rpm_to_rad_s
 
-ROOT = Path.cwd().parent
-FIG = ROOT / "figures"
-FIG.mkdir(exist_ok=True)
 
 m = load_machine()
 cp, Rs, Ri = m.contact, m.rotor.shaft_radius_at_tdb_m, m.bearing.inner_race_radius_m
@@ -107,7 +104,7 @@ ax2.plot(delta * 1e6, k_eq5 / 1e9)
 ax2.set(xlabel=r"penetration $\delta_r$ [µm]", ylabel=r"$dF_n/d\delta_r$ [GN/m]",
         title="Eq. 5 tangent stiffness (exact derivative)")
 fig.tight_layout()
-fig.savefig(FIG / "fig02_contact_force.png", dpi=120)
+fig.savefig(figure_path("fig02_contact_force.png"), dpi=120)
 
 rows = []
 for d in (1e-6, 5e-6, 10e-6, 20e-6):
@@ -186,7 +183,7 @@ ax2.axvline(v_surface, color="C0", ls="--", lw=1)
 ax2.text(v_surface, 0.03, "shaft surface speed  \nat 18000 rpm,  \nrace at rest  ", fontsize=8, color="C0", ha="right")
 ax2.set(xlabel=r"$v_{slip}$ [m/s]", ylabel=r"$\mu$", title="over the whole drop: kinetic almost everywhere")
 fig.tight_layout()
-fig.savefig(FIG / "fig02_friction_law.png", dpi=120)
+fig.savefig(figure_path("fig02_friction_law.png"), dpi=120)
 print(f"shaft surface speed at {m.operation.speed_rpm:g} rpm: {v_surface:.2f} m/s; "
       f"v_reg = {vreg:g} m/s is {100 * vreg / v_surface:.2f} % of it")
 

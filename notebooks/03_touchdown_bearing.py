@@ -45,7 +45,6 @@
 # %%
 import dataclasses
 import math
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -53,12 +52,10 @@ from IPython.display import Markdown, display
 from scipy.optimize import brentq
 
 from rotordrop import bearing
+from rotordrop.book import figure_path
 from rotordrop.params import load_machine, load_paper_results
 from rotordrop.units import rpm_to_rad_s
 
-ROOT = Path.cwd().parent
-FIG = ROOT / "figures"
-FIG.mkdir(exist_ok=True)
 
 m = load_machine()
 brg = m.bearing
@@ -81,7 +78,7 @@ ax2.plot(F[1:], 100 * (hb[1:] / ds[1:] - 1), color="C1")
 ax2.axhline(0, color="0.6", lw=0.8)
 ax2.set(xlabel=r"$F(\rho)$", ylabel="Hamrock–Brewe / exact − 1 [%]", title="accuracy of the curve fits")
 fig.tight_layout()
-fig.savefig(FIG / "fig03_delta_star.png", dpi=120)
+fig.savefig(figure_path("fig03_delta_star.png"), dpi=120)
 
 # %%
 assert ds[0] == 1.0 and np.all(np.diff(ds) < 0)                         # delta* -> 1 and decreasing
@@ -156,7 +153,7 @@ ax2 = fig.add_subplot(1, 2, 2, projection="polar")
 ax2.bar(theta, Q, width=2 * np.pi / brg.n_balls * 0.8, bottom=0.0, color="C0")
 ax2.set_title("the loaded zone (polar)", fontsize=10)
 fig.tight_layout()
-fig.savefig(FIG / "fig03_ball_loads.png", dpi=120)
+fig.savefig(figure_path("fig03_ball_loads.png"), dpi=120)
 
 n_loaded = int(np.count_nonzero(Q))
 display(Markdown(f"""
@@ -226,7 +223,7 @@ ax.set(xscale="log", yscale="log", xlabel="radial load per bearing W [N]", ylabe
        title=r"linearised ball-set stiffness (slope 1/3: $K_b \propto W^{1/3}$ at zero clearance)")
 ax.legend(fontsize=8)
 fig.tight_layout()
-fig.savefig(FIG / "fig03_kb_vs_load.png", dpi=120)
+fig.savefig(figure_path("fig03_kb_vs_load.png"), dpi=120)
 
 # %%
 assert abs(kb / kb_paper - 1) < 0.03                                    # within 3 % of Table 3

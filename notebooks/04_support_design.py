@@ -20,19 +20,16 @@
 
 # %%
 import math
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
 from rotordrop import support
+from rotordrop.book import figure_path
 from rotordrop.params import load_machine, load_paper_results
 from rotordrop.summary import support as support_rows
 
-ROOT = Path.cwd().parent
-FIG = ROOT / "figures"
-FIG.mkdir(exist_ok=True)
 
 m = load_machine()
 paper = load_paper_results()
@@ -107,7 +104,7 @@ for i, dv in enumerate(dev):
 ax2.set(ylabel="Table 6 / Eq. 21 − 1 [%]", xlabel="ring thickness", title="Table 6 against Eq. 21",
         ylim=(-1.9, 1.1))
 fig.tight_layout()
-fig.savefig(FIG / "fig04_ks_designs.png", dpi=120)
+fig.savefig(figure_path("fig04_ks_designs.png"), dpi=120)
 
 # %% [markdown]
 # ## Damping (Eq. 22) and the two damping values of §4

@@ -29,19 +29,16 @@
 # %%
 import dataclasses
 import math
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
 from rotordrop import thrust as T
+from rotordrop.book import figure_path
 from rotordrop.params import GRAVITY_M_S2, load_machine, load_paper_results
 from rotordrop.summary import thrust as thrust_summary
 
-ROOT = Path.cwd().parent
-FIG = ROOT / "figures"
-FIG.mkdir(exist_ok=True)
 
 m = load_machine()
 th = m.thrust
@@ -118,7 +115,7 @@ ax.set(xlabel="radius [mm]", ylabel="pressure [bar, absolute]", ylim=(7.3, 19.0)
        title="Eq. 25: side-cavity pressures (Table 1, fixed $p_d$, $p_s$)")
 ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
 fig.tight_layout()
-fig.savefig(FIG / "fig05_pressure.png", dpi=120)
+fig.savefig(figure_path("fig05_pressure.png"), dpi=120)
 
 # %% [markdown]
 # The two cavities carry the same pressure law; what differs is how far down it reaches. The hub
@@ -244,7 +241,7 @@ ax.set(xlabel="rotor speed [rpm]", ylabel="thrust towards the suction, $-F_{ax}$
 ax.axhline(0, color="0.6", lw=0.8)
 ax.legend(fontsize=8)
 fig.tight_layout()
-fig.savefig(FIG / "fig05_thrust_vs_speed.png", dpi=120)
+fig.savefig(figure_path("fig05_thrust_vs_speed.png"), dpi=120)
 display(Markdown(f"F0 = {F0:.1f} N, F2 = {F2:.4e} N s², F(18000 rpm) = {F0 + F2 * w_rated ** 2:.1f} N, "
                  f"zero at {math.sqrt(-F0 / F2) / RPM:.0f} rpm"))
 
@@ -359,7 +356,7 @@ ax.set(xlabel="t [ms]", ylabel="axial displacement z [µm]",
        title="Axial displacement during the drop (paper's Fig. 13)")
 ax.legend(fontsize=8, loc="upper right")
 fig.tight_layout()
-fig.savefig(FIG / "fig05_fig13_axial_displacement.png", dpi=120)
+fig.savefig(figure_path("fig05_fig13_axial_displacement.png"), dpi=120)
 
 fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.2))
 a1.semilogy(t_ms, np.maximum(Fz, 1e-1), lw=0.8, label="|axial contact force| (simulated)")
@@ -372,7 +369,7 @@ a2.axhline(paper["axial_Fc"]["value"], color="r", lw=1, label="paper: 200 N")
 a2.set(xlabel="t [ms]", ylabel="N", ylim=(0, 400), title="the same, settled value")
 a2.legend(fontsize=7)
 fig.tight_layout()
-fig.savefig(FIG / "fig05_fig14_axial_force.png", dpi=120)
+fig.savefig(figure_path("fig05_fig14_axial_force.png"), dpi=120)
 
 row = thrust_summary.rows(m)[0]
 display(Markdown(f"""

@@ -25,13 +25,13 @@
 import dataclasses
 import math
 import time
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
 from rotordrop import bearing, contact, load_paper_results, plots
+from rotordrop.book import figure_path
 from rotordrop.drop import DropCase, classify, simulate
 from rotordrop.drop.lagged import simulate_lagged
 from rotordrop.drop.energy import ball_set_potential_energy, contact_potential_energy
@@ -41,9 +41,6 @@ from rotordrop.life import dynamic_load_rating
 from rotordrop.params import load_machine
 from rotordrop.units import rpm_to_rad_s
 
-ROOT = Path.cwd().parent
-FIG = ROOT / "figures"
-FIG.mkdir(exist_ok=True)
 
 m = load_machine()
 paper = load_paper_results()
@@ -250,7 +247,7 @@ for k in range(2):
     axs[k, 0].legend(loc="upper right", fontsize=8, ncol=4)
 fig.suptitle("Fig. 9 reproduced: shaft displacement at the touchdown bearings (18 000 rpm, rigid housing)")
 fig.tight_layout()
-fig.savefig(FIG / "fig06_fig9_displacement.png", dpi=120)
+fig.savefig(figure_path("fig06_fig9_displacement.png"), dpi=120)
 
 # %%
 fig, axs = plt.subplots(2, 2, figsize=(12, 6.5), gridspec_kw={"width_ratios": [2, 1]})
@@ -271,7 +268,7 @@ for k in range(2):
     axs[k, 0].legend(loc="upper right", fontsize=8)
 fig.suptitle("Fig. 10 reproduced: shaft / inner-race contact force (the paper's values are off this scale)")
 fig.tight_layout()
-fig.savefig(FIG / "fig06_fig10_contact_force.png", dpi=120)
+fig.savefig(figure_path("fig06_fig10_contact_force.png"), dpi=120)
 
 # %%
 fig, axs = plt.subplots(1, 2, figsize=(11, 5.4))
@@ -287,7 +284,7 @@ for k in range(2):
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=3, fontsize=8)
 fig.suptitle("Fig. 11 reproduced: shaft-centre orbits with the clearance circle")
 fig.tight_layout()
-fig.savefig(FIG / "fig06_fig11_orbits.png", dpi=120)
+fig.savefig(figure_path("fig06_fig11_orbits.png"), dpi=120)
 
 # %% [markdown]
 # **What the figures show.** Both journals touch down together after 4.8 ms. The first impact
@@ -326,7 +323,7 @@ ax.set_ylabel("slip velocity $v_s$ [m/s]")
 ax.set_title("shaft surface minus race surface")
 ax.legend(fontsize=8)
 fig.tight_layout()
-fig.savefig(FIG / "fig06_speeds.png", dpi=120)
+fig.savefig(figure_path("fig06_speeds.png"), dpi=120)
 
 t_rolls = [float(t[np.argmax(np.abs(ref.slip_velocity_m_s[:, k]) < ref.meta["case"]["slip_velocity_reg_m_s"])])
            for k in range(2)]
@@ -385,7 +382,7 @@ ax.set_ylabel("energy [mJ]")
 ax.set_title(f"lateral and axial: gravity releases only tens of mJ ($mgc$ = {m.rotor.mass_kg * G_ACC * gap * 1e3:.1f} mJ across the gap)")
 ax.legend(fontsize=8, loc="center right")
 fig.tight_layout()
-fig.savefig(FIG / "fig06_energy.png", dpi=120)
+fig.savefig(figure_path("fig06_energy.png"), dpi=120)
 residual = np.max(np.abs(E["total"] - E["total"][0]))
 E_fall_total = m.rotor.mass_kg * G_ACC * gap
 display(Markdown(
@@ -762,7 +759,7 @@ ax.set_ylabel(f"steps for {T_FR} s")
 ax.set_title("cost of the friction regularisation")
 ax.legend(fontsize=8)
 fig.tight_layout()
-fig.savefig(FIG / "fig06_convergence.png", dpi=120)
+fig.savefig(figure_path("fig06_convergence.png"), dpi=120)
 
 # %% [markdown]
 # ## 5 · Whirl: bouncing, forward or backward?
@@ -812,7 +809,7 @@ axs[1].set_ylabel("fraction of time in contact (10 ms windows)")
 axs[1].set_title("bouncing, then permanent rolling contact")
 axs[1].legend()
 fig.tight_layout()
-fig.savefig(FIG / "fig06_whirl.png", dpi=120)
+fig.savefig(figure_path("fig06_whirl.png"), dpi=120)
 display(Markdown(
     f"From first contact to 1 s: net whirl {turns[0]:+.3f} / {turns[1]:+.3f} turns (the rotor turns "
     f"{spin_turns:.0f} times); normalised orbital angular momentum $\\langle h\\rangle/(c^2\\omega)$ = "

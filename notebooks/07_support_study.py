@@ -44,13 +44,13 @@
 # %%
 import math
 import time
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
 from rotordrop import plots
+from rotordrop.book import figure_path
 from rotordrop.cache import cache_dir
 from rotordrop.drop import DropCase
 from rotordrop.params import load_machine
@@ -58,9 +58,6 @@ from rotordrop.summary import support_study as study
 from rotordrop.support import resolve_support, ring_stiffness
 from rotordrop.sweep import grid, run_sweep, with_support
 
-ROOT = Path.cwd().parent
-FIG = ROOT / "figures"
-FIG.mkdir(exist_ok=True)
 m = load_machine()
 gap = m.operation.air_gap_m
 G = 9.80665
@@ -164,7 +161,7 @@ axs[0].set_ylabel("max |displacement| over the 1 s drop [mm]")
 axs[1].legend(fontsize=7, loc="upper right")
 fig.suptitle("Table 6: maximum shaft displacement for the five tolerance-ring designs")
 fig.tight_layout()
-fig.savefig(FIG / "fig07_table6_displacements.png", dpi=120)
+fig.savefig(figure_path("fig07_table6_displacements.png"), dpi=120)
 
 # %%
 y1 = [disp[f"design{i}"][0]["max_y_TDB1_m"] for i in range(1, 6)]
@@ -230,7 +227,7 @@ for b in range(2):
     ax.legend(fontsize=8, loc="center right")
 fig.suptitle("Fig. 12: contact force with different damping supports (Ks = 2.52e7 N/m)")
 fig.tight_layout()
-fig.savefig(FIG / "fig07_fig12_contact_forces.png", dpi=120)
+fig.savefig(figure_path("fig07_fig12_contact_forces.png"), dpi=120)
 
 # %%
 ratio = [peaks[s][f"peak_Fc_{t}_N"] / paper12[s][b] for s in study.FIG12_SUPPORTS for b, t in enumerate(("TDB1", "TDB2"))]

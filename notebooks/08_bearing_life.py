@@ -22,20 +22,17 @@
 
 # %%
 import math
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
 from rotordrop import life as L
+from rotordrop.book import figure_path
 from rotordrop.params import load_machine, load_paper_results
 from rotordrop.summary import life as life_summary
 from rotordrop.thrust import RPM, thrust_N
 
-ROOT = Path.cwd().parent
-FIG = ROOT / "figures"
-FIG.mkdir(exist_ok=True)
 
 m = load_machine()
 b, lp = m.bearing, m.life
@@ -96,7 +93,7 @@ ax.plot([x_b], [fc_b], "r*", ms=12, label=f"Table 3 bearing: x = {x_b:.4f}, f_c 
 ax.set(xlabel=r"$D_w\cos\alpha / D_{pw}$", ylabel="$f_c$", title="ISO 281 factor $f_c$")
 ax.legend(fontsize=8)
 fig.tight_layout()
-fig.savefig(FIG / "fig08_fc_table.png", dpi=120)
+fig.savefig(figure_path("fig08_fc_table.png"), dpi=120)
 
 hand = lp.rating_factor_bm * fc_b * b.n_balls ** (2 / 3) * (b.ball_diameter_m * 1e3) ** 1.8
 fill = b.n_balls * b.ball_diameter_m / (math.pi * b.pitch_diameter_m)
@@ -162,7 +159,7 @@ sec = ax.secondary_yaxis("right", functions=(lambda t: t * rpm / 1e6, lambda r: 
 sec.set_ylabel("L10 [1e6 rev]")
 ax.legend(fontsize=7)
 fig.tight_layout()
-fig.savefig(FIG / "fig08_life_vs_load.png", dpi=120)
+fig.savefig(figure_path("fig08_life_vs_load.png"), dpi=120)
 
 L_ours = L.rating_life_Mrev(C_iso, Fr)
 display(Markdown(f"ISO rating with the paper's Fig. 12 peak: L10 = {L_ours:.3g} Mrev = {L.life_minutes(L_ours, rpm):.3g} min "
@@ -226,7 +223,7 @@ ax1.set(ylabel="$F_r$ [kN]", title="synthetic drop history (illustration, not a 
 ax2.plot(1e3 * t, w_race / RPM, color="C1")
 ax2.set(xlabel="t [ms]", ylabel="inner-race speed [rpm]")
 fig.tight_layout()
-fig.savefig(FIG / "fig08_miner_demo.png", dpi=120)
+fig.savefig(figure_path("fig08_miner_demo.png"), dpi=120)
 display(Markdown(f"""
 | 0.5 s history | revolutions | peak P [kN] | mean load P_m [kN] | damage D | drops to failure |
 |---|---|---|---|---|---|
@@ -277,7 +274,7 @@ axs[2].set(xlabel="t [s]", ylabel="$|F_a|$ on TDB1 [N]")
 axs[0].legend(fontsize=7)
 axs[1].legend(fontsize=7)
 fig.tight_layout()
-fig.savefig(FIG / "fig08_drop_damage_history.png", dpi=120)
+fig.savefig(figure_path("fig08_drop_damage_history.png"), dpi=120)
 
 display(Markdown(f"""
 | 1.0 s reference drop | revolutions | peak $F_r$ [kN] | peak P [kN] | mean load $P_m$ [N] | damage D | drops to failure |
@@ -340,7 +337,7 @@ a1.set(xlabel="$\\mu_k$ ($\\mu_s = 1.5\\mu_k$)", ylabel="damage per 1.0 s drop",
 a2.set(xlabel="$\\mu_k$ ($\\mu_s = 1.5\\mu_k$)", ylabel="inner-race revolutions in 1.0 s", title="revolutions under load")
 a1.legend(fontsize=7, ncol=2)
 fig.tight_layout()
-fig.savefig(FIG / "fig08_drop_damage.png", dpi=120)
+fig.savefig(figure_path("fig08_drop_damage.png"), dpi=120)
 
 display(Markdown("| support | μ_k | peak F_r TDB1 / TDB2 [kN] | revolutions TDB1 | D TDB1 | D TDB2 | drops to failure (worse TDB) |\n|---|---|---|---|---|---|---|\n"
                  + "\n".join(f"| {sup} | {mu:g} | {p['peak_Fc_TDB1_N'] / 1e3:.2f} / {p['peak_Fc_TDB2_N'] / 1e3:.2f} | "

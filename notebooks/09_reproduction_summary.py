@@ -23,7 +23,6 @@
 
 # %%
 import math
-from pathlib import Path
 
 import matplotlib.image as mpimg
 import matplotlib.pyplot as plt
@@ -31,12 +30,11 @@ import numpy as np
 from IPython.display import Markdown, display
 
 from rotordrop import summary
+from rotordrop.book import figure_path
 from rotordrop.params import load_machine
 
-ROOT = Path.cwd().parent
-FIG = ROOT / "figures"
-FIG.mkdir(exist_ok=True)
-SUMMARY = FIG / "reproduction_summary.json"
+FIG = figure_path()
+SUMMARY = figure_path("reproduction_summary.json")
 
 # the ids the package promises in the table (python -m rotordrop reproduce)
 REQUIRED = (["Ks_design%d" % i for i in range(1, 6)] + ["Cs1", "Cs2", "Kb", "max_y_TDB1", "max_y_TDB2",
@@ -49,7 +47,7 @@ rows = summary.collect(load_machine())
 summary.write(rows, FIG)
 assert all(i in {r["id"] for r in rows} for i in REQUIRED)
 assert all(math.isfinite(r["ours"]) for r in rows)
-print(f"{len(rows)} rows, written to {SUMMARY.relative_to(ROOT)}")
+print(f"{len(rows)} rows, written to {SUMMARY.relative_to(FIG.parent)}")
 
 # %%
 def grade(r):
@@ -126,7 +124,7 @@ ax.set_xlabel("ours / paper")
 ax.set_title("Every number of the paper: ours / paper")
 ax.legend(loc="upper right", fontsize=8)
 fig.tight_layout()
-fig.savefig(FIG / "fig09_ratios.png", dpi=120)
+fig.savefig(figure_path("fig09_ratios.png"), dpi=120)
 
 # %% [markdown]
 # ## The reproduced figures beside what the paper says of them
@@ -198,7 +196,7 @@ if shown:
         ax.imshow(mpimg.imread(FIG / f))
         ax.set_title(f"{name}: {f}", fontsize=9)
     fig.tight_layout()
-    fig.savefig(FIG / "fig09_gallery.png", dpi=100)
+    fig.savefig(figure_path("fig09_gallery.png"), dpi=100)
 
 # %% [markdown]
 # ## What the summary says

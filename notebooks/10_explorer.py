@@ -41,13 +41,11 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 from IPython.display import HTML, Image, display
 
+from rotordrop.book import figure_path
 from rotordrop.drop import load_case
 from rotordrop.explorer import Explorer, case_from_values, default_values, explorer_figure, numbers, run
 from rotordrop.params import load_machine
 
-ROOT = Path.cwd().parent
-FIG = ROOT / "figures"
-FIG.mkdir(exist_ok=True)
 m = load_machine()
 
 # %% [markdown]
@@ -60,7 +58,7 @@ m = load_machine()
 case, result, wall = run(default_values(m), m)
 n = numbers(case, result)
 fig = explorer_figure(case, result, numbers=n)
-fig.savefig(FIG / "fig10_explorer_default.png", dpi=110)
+fig.savefig(figure_path("fig10_explorer_default.png"), dpi=110)
 print(f"first-impact peak {n['first_impact_N'][0]:.0f} / {n['first_impact_N'][1]:.0f} N (converged); "
       f"run maximum {n['run_max_N'][0]:.0f} / {n['run_max_N'][1]:.0f} N over {case.t_end_s} s (not converged); "
       f"regime {n['regime']}; {wall:.2f} s wall")

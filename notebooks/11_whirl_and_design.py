@@ -46,7 +46,6 @@
 
 # %%
 import math
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -54,15 +53,13 @@ from IPython.display import Markdown, display
 
 from rotordrop import plots
 from rotordrop import whirl_study as ws
+from rotordrop.book import figure_path
 from rotordrop.cache import cached_simulate
 from rotordrop.drop import DropCase, classify
-from rotordrop.params import load_machine
+from rotordrop.params import DATA_DIR, load_machine
 from rotordrop.support import resolve_support
 
-ROOT = Path.cwd().parent
-FIG = ROOT / "figures"
-FIG.mkdir(exist_ok=True)
-TABLE = ROOT / "data" / "tables" / "whirl_regime_map.csv"
+TABLE = DATA_DIR / "tables" / "whirl_regime_map.csv"
 cells = ws.read_table(TABLE)
 m = load_machine()
 
@@ -109,7 +106,7 @@ fig, axes = plt.subplots(2, 2, figsize=(11, 9), constrained_layout=True)
 for ax, ((rotor, race), g) in zip(axes.flat, MAPS.items()):
     plots.regime_map(cells, g, "p_backward_whirl", ax=ax, supports=SUPPORTS,
                      title=f"{rotor} rotor, {race} race: P(backward whirl) (P(stopped at AMB gap))")
-fig.savefig(FIG / "fig11_regime_maps.png", dpi=120)
+fig.savefig(figure_path("fig11_regime_maps.png"), dpi=120)
 
 # %% [markdown]
 # The design-relevant outcome is the complement of both failure modes: a drop that ran the full
@@ -120,7 +117,7 @@ fig, axes = plt.subplots(2, 2, figsize=(11, 9), constrained_layout=True)
 for ax, ((rotor, race), g) in zip(axes.flat, MAPS.items()):
     plots.regime_map(cells, g, "p_clean", ax=ax, supports=SUPPORTS, annotate=None, cmap="viridis",
                      title=f"{rotor} rotor, {race} race: P(full run, no backward whirl)")
-fig.savefig(FIG / "fig11_clean_maps.png", dpi=120)
+fig.savefig(figure_path("fig11_clean_maps.png"), dpi=120)
 
 
 def cell(grid, support, mu):
@@ -193,7 +190,7 @@ for ax, (g, title) in zip(axes, [("whirl_onset_flexible", r"flexible rotor, free
     onset[g] = ws.onset_curve(cells, g)
     plots.onset_probabilities(onset[g], ax=ax)
     ax.set_title(title, fontsize=9)
-fig.savefig(FIG / "fig11_onset.png", dpi=120)
+fig.savefig(figure_path("fig11_onset.png"), dpi=120)
 lines = ["| cell | variant | n | backward whirl | P [Wilson 95 %] | Fisher p vs reference | stopped | run-max median / max [kN] |",
          "|---|---|---|---|---|---|---|---|"]
 fisher = {}
@@ -240,13 +237,13 @@ for ax, ((rotor, race), g) in zip(axes.flat, MAPS.items()):
     plots.force_ranges(cells, g, "run_max", ax=ax, supports=SUPPORTS)
     ax.set_title(f"{rotor} rotor, {race} race: run maximum of the contact force", fontsize=9)
 axes[0, 0].legend(fontsize=7, ncol=2)
-fig.savefig(FIG / "fig11_run_max_force.png", dpi=120)
+fig.savefig(figure_path("fig11_run_max_force.png"), dpi=120)
 
 fig, ax = plt.subplots(figsize=(7, 4), constrained_layout=True)
 plots.force_ranges(cells, MAPS["flexible", "free"], "first_impact", ax=ax, supports=SUPPORTS, lines=(), log=False)
 ax.set_title("flexible rotor, free race: first-impact peak", fontsize=9)
 ax.legend(fontsize=7, ncol=2)
-fig.savefig(FIG / "fig11_first_impact.png", dpi=120)
+fig.savefig(figure_path("fig11_first_impact.png"), dpi=120)
 
 # %% [markdown]
 # The **first impact** does not depend on friction (it happens before the race spins up): ~1.6 kN on the
@@ -309,7 +306,7 @@ for b in range(2):
     plots.orbit(r, b, ax=axes[b])
     axes[b].set_title(f"{plots.TDB_LABEL[b]}\n{cls.label[b]}, whirl/spin = {cls.whirl_speed_ratio[b]:+.2f}", fontsize=9)
 plots.contact_force(r, 0, ax=axes[2])
-fig.savefig(FIG / "fig11_whirl_orbit.png", dpi=120)
+fig.savefig(figure_path("fig11_whirl_orbit.png"), dpi=120)
 print(cls.label, cls.whirl_speed_ratio, r.stopped)
 assert "backward_whirl" in cls.label and min(cls.whirl_speed_ratio) < -0.2
 c_ref = cell(MAPS["flexible", "free"], "rigid", 0.3)

@@ -4,8 +4,9 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
+from .book import FIGURE_DIR as FIGURES
+
 ROOT = Path(__file__).resolve().parent.parent
-FIGURES = ROOT / "figures"
 
 
 def _reproduce_args(p):
