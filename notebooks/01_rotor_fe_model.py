@@ -37,6 +37,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
+from rotordrop import plots
 from rotordrop.book import figure_path
 from rotordrop.fe import (DEFAULT_CUTOFF_HZ, Rotor, amb_bearings, modal_convergence,
                           modal_reduction, n_modes_for_cutoff, planar_frequencies, shaft_element,
@@ -300,20 +301,8 @@ assert np.allclose(red.frequencies_rad_s, full.frequencies_rad_s, rtol=1e-4)
 print(f"Campbell: {len(speeds)} speeds in {t_campbell:.1f} s")
 
 fig, ax = plt.subplots(figsize=(8, 5))
-sp_hz = speeds * HZ
-for j in range(camp.frequencies_rad_s.shape[1]):
-    f = camp.frequencies_rad_s[:, j] * HZ
-    fw = camp.whirl[:, j] == "forward"
-    ax.scatter(sp_hz[fw], f[fw], s=6, c="tab:blue")
-    ax.scatter(sp_hz[~fw], f[~fw], s=6, c="tab:orange")
-ax.scatter([], [], c="tab:blue", label="forward whirl")
-ax.scatter([], [], c="tab:orange", label="backward whirl")
-ax.plot(sp_hz, sp_hz, "k--", lw=1, label="1× (synchronous)")
-ax.axvline(RUN_HZ, color="tab:red", lw=1.5, label="running speed 300 Hz")
-ax.set_xlabel("rotor speed [Hz]")
-ax.set_ylabel("damped natural frequency [Hz]")
+plots.campbell(camp, ax=ax, running_speed=RUN_HZ)
 ax.set_ylim(0, 1200)
-ax.set_xlim(0, sp_hz[-1])
 ax.set_title("Campbell diagram, rotor on the AMBs (k = 2 MN/m, c = 500 N s/m)")
 ax.legend(loc="upper left", fontsize=8)
 fig.tight_layout()
@@ -324,12 +313,7 @@ fig.savefig(figure_path("fig01_campbell.png"), dpi=150)
 # (critical speeds, found by linear interpolation along each sorted Campbell branch).
 
 # %%
-crit = []
-for j in range(camp.frequencies_rad_s.shape[1]):
-    d = camp.frequencies_rad_s[:, j] - speeds
-    for i in np.flatnonzero(np.sign(d[:-1]) != np.sign(d[1:])):
-        s = speeds[i] - d[i] * (speeds[i + 1] - speeds[i]) / (d[i + 1] - d[i])
-        crit.append((s * HZ, camp.whirl[i + 1, j]))
+crit = [(s * HZ, w) for s, w in camp.critical_speeds()]
 md = "| mode | whirl | f at 300 Hz [Hz] | damping ratio | f / 300 Hz |\n|---|---|---|---|---|\n"
 for j in range(8):
     f = full.frequencies_rad_s[j] * HZ

@@ -24,29 +24,27 @@
 # %%
 import dataclasses
 import math
-import time
 
 import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
 from rotordrop import bearing, contact, load_paper_results, plots
-from rotordrop.book import figure_path
-from rotordrop.drop import DropCase, classify, simulate
+from rotordrop.book import figure_path, markdown_table
+from rotordrop.drop import DropCase, classify, simulate, simulate_timed
+from rotordrop.drop.diagnostics import first_impact, impact_peak
 from rotordrop.drop.lagged import simulate_lagged
 from rotordrop.drop.energy import ball_set_potential_energy, contact_potential_energy
-from rotordrop.drop.result import refined_peak
 from rotordrop.fe import Rotor, n_modes_for_cutoff, planar_frequencies
 from rotordrop.life import dynamic_load_rating
-from rotordrop.params import load_machine
-from rotordrop.units import rpm_to_rad_s
+from rotordrop.params import GRAVITY_M_S2, load_machine
+from rotordrop.units import rad_s_to_rpm, rpm_to_rad_s
 
 
 m = load_machine()
 paper = load_paper_results()
 rotor = Rotor.from_machine(m)
 b = m.bearing
-G_ACC = 9.80665
 gap = m.operation.air_gap_m
 R_s = m.rotor.shaft_radius_at_tdb_m
 R_i = R_s + gap
@@ -56,23 +54,8 @@ J_i = b.inner_race_inertia_kg_m2
 k_rb = bearing.ball_set_stiffness_constant(b)
 n_default = DropCase(t_end_s=0.1).n_modes or n_modes_for_cutoff(rotor)
 
-# simulate(), timed; the first call in a process loads the compiled kernel from numba's cache
+# the first simulate() in a process loads the compiled kernel from numba's cache: not timed below
 simulate(DropCase(t_end_s=1e-3))
-
-
-def run(**fields):
-    """One timed drop: (result, wall seconds)."""
-    t0 = time.perf_counter()
-    r = simulate(DropCase(**fields))
-    return r, time.perf_counter() - t0
-
-
-def first_impact(r, bearing_index):
-    """(peak force [N], end time [s]) of the first contact interval at one TDB."""
-    f = r.contact_force_N[:, bearing_index]
-    i0 = int(np.argmax(f > 0))
-    i1 = i0 + int(np.argmax(f[i0:] == 0.0))
-    return refined_peak(r.t[i0 - 1:i1 + 1], f[i0 - 1:i1 + 1])[1], float(r.t[i1])
 
 
 # %% [markdown]
@@ -156,18 +139,13 @@ def first_impact(r, bearing_index):
 
 # %%
 ff = planar_frequencies(rotor) / (2 * np.pi)
-w_share = (rotor.node_z_m[m.rotor.tdb_nodes[1]] - rotor.center_of_mass_m) / (
-    rotor.node_z_m[m.rotor.tdb_nodes[1]] - rotor.node_z_m[m.rotor.tdb_nodes[0]])
-shares = np.array([w_share, 1 - w_share])
-m_b = rotor.mass_kg * shares                           # static mass share of each TDB (beam statics)
-W_b = m_b * G_ACC
+W_b = rotor.static_reactions(m.rotor.tdb_nodes)         # static load of each TDB (beam statics)
+m_b = W_b / GRAVITY_M_S2                                 # and its mass share
+contact_args = (m.contact.E_Pa, m.contact.contact_length_m, gap)
 # series stiffness contact + ball set at the static load and at ~2 kN (the peaks found below)
-d_grid = np.logspace(-10, -2, 2000)
-F_grid = contact.normal_force_curve(d_grid, m.contact.E_Pa, m.contact.contact_length_m, gap)
-delta_c = lambda F: np.interp(np.log(F), np.log(F_grid[F_grid > 0]), d_grid[F_grid > 0])  # noqa: E731
 k_series = {}
 for F in (W_b[0], 2000.0):
-    kc = contact.normal_force_derivative(float(delta_c(F)), m.contact.E_Pa, m.contact.contact_length_m, gap)
+    kc = contact.normal_force_derivative(contact.penetration_for_force(F, *contact_args), *contact_args)
     kb = bearing.linearised_radial_stiffness(b, F)
     k_series[F] = (kc, kb, 1 / (1 / kc + 1 / kb))
 # the race sits between two springs to (much heavier) shaft and outer race: they act in parallel on it
@@ -214,7 +192,7 @@ display(Markdown("| key | value | source |\n|---|---|---|\n" + "\n".join(rows)))
 # default integrator and tolerance (explicit Dormand–Prince, `rtol = 1e-5`, `atol_m = 1e-10`; section 4).
 
 # %%
-ref, wall_ref = run(t_end_s=1.0)
+ref, wall_ref = simulate_timed(DropCase(t_end_s=1.0))
 pk = ref.peaks()
 st = ref.stats
 display(Markdown(
@@ -223,24 +201,22 @@ display(Markdown(
     f"({st['wall_s']:.2f} s in the integrator), median step {np.median(np.diff(ref.t)) * 1e6:.0f} µs."))
 t, X = ref.t, ref.displacement_m
 Fc = ref.contact_force_N
-first = [first_impact(ref, k) for k in range(2)]
+first = [e.peak_N for e in first_impact(ref)]
 t_touch = float(t[np.argmax(Fc[:, 0] > 0)])
 # free fall across the gap, the mass centre starting with e*Omega upwards (drop phase 0): see section 1
 v_e = m.operation.eccentricity_m * omega0
-assert abs(t_touch - (v_e + math.sqrt(v_e ** 2 + 2 * G_ACC * gap)) / G_ACC) < 5e-5
+assert abs(t_touch - (v_e + math.sqrt(v_e ** 2 + 2 * GRAVITY_M_S2 * gap)) / GRAVITY_M_S2) < 5e-5
 assert st["steps"] / ref.t[-1] < 1e5                           # far fewer than the ~3e5/s of explicit contact steps
 
 # %%
 fig, axs = plt.subplots(2, 2, figsize=(12, 6.5), gridspec_kw={"width_ratios": [2, 1]})
 for k in range(2):
     for j, (t_hi, ax) in enumerate(((1.0, axs[k, 0]), (0.06, axs[k, 1]))):
-        sel = t <= t_hi
-        ax.plot(t[sel], X[sel, k, 0] * 1e3, lw=0.6, label="x")
-        ax.plot(t[sel], X[sel, k, 1] * 1e3, lw=0.6, label="y")
+        for c, axis in enumerate("xy"):
+            plots.history(ref, "displacement_m", k, ax=ax, component=c, t_max_s=t_hi, scale=1e3, label=axis)
         ax.axhline(-gap * 1e3, color="k", ls="--", lw=0.7, label="air gap")
         ax.axhline(-paper[f"max_y_TDB{k + 1}"]["value"] * 1e3, color="C3", ls=":", lw=1.0,
                    label=f"paper max |y| {paper[f'max_y_TDB{k + 1}']['value'] * 1e3:.3f} mm")
-        ax.set_xlabel("t [s]")
         ax.set_ylabel("displacement [mm]")
         ax.set_title(plots.TDB_LABEL[k] + ("" if j == 0 else " — first 60 ms"))
         ax.set_ylim(-0.17, 0.12)
@@ -253,10 +229,9 @@ fig.savefig(figure_path("fig06_fig9_displacement.png"), dpi=120)
 fig, axs = plt.subplots(2, 2, figsize=(12, 6.5), gridspec_kw={"width_ratios": [2, 1]})
 for k in range(2):
     for j, (t_hi, ax) in enumerate(((1.0, axs[k, 0]), (0.06, axs[k, 1]))):
-        sel = t <= t_hi
-        ax.plot(t[sel], Fc[sel, k] / 1e3, lw=0.6, label="normal $F_n$")
-        ax.plot(t[sel], np.abs(ref.friction_force_N[sel, k]) / 1e3, lw=0.6, label="|friction $F_t$|")
-        ax.set_xlabel("t [s]")
+        plots.history(ref, "contact_force_N", k, ax=ax, t_max_s=t_hi, scale=1e-3, label="normal $F_n$")
+        plots.history(ref, "friction_force_N", k, ax=ax, t_max_s=t_hi, scale=1e-3, absolute=True,
+                      label="|friction $F_t$|")
         ax.set_ylabel("contact force [kN]")
         ax.set_title(plots.TDB_LABEL[k] + ("" if j == 0 else " — first 60 ms"))
     axs[k, 0].axhline(W_b[k] / 1e3, color="k", ls="--", lw=0.7, label=f"static share {W_b[k]:.0f} N")
@@ -297,18 +272,17 @@ fig.savefig(figure_path("fig06_fig11_orbits.png"), dpi=120)
 # deflection at the peak force.
 
 # %%
-rpm = 60 / (2 * math.pi)
 fig, axs = plt.subplots(1, 3, figsize=(14, 4.2))
 ax = axs[0]
-ax.plot(t, ref.rotor_speed_rad_s * rpm, "k", label="rotor $\\omega$")
+ax.plot(t, rad_s_to_rpm(ref.rotor_speed_rad_s), "k", label="rotor $\\omega$")
 for k in range(2):
-    ax.plot(t, ref.race_speed_rad_s[:, k] * R_i / R_s * rpm, label=f"inner race TDB{k + 1}, $\\omega_i R_i/R_s$")
+    ax.plot(t, rad_s_to_rpm(ref.race_speed_rad_s[:, k] * R_i / R_s), label=f"inner race TDB{k + 1}, $\\omega_i R_i/R_s$")
 ax.set_xlabel("t [s]")
 ax.set_ylabel("speed [rpm]")
 ax.set_title("spin-up of the races (referred to the shaft surface)")
 ax.legend(fontsize=8)
 ax = axs[1]
-ax.plot(t, (omega0 - ref.rotor_speed_rad_s) * rpm, "k")
+ax.plot(t, rad_s_to_rpm(omega0 - ref.rotor_speed_rad_s), "k")
 ax.set_xlabel("t [s]")
 ax.set_ylabel("rotor speed lost [rpm]")
 ax.set_title(f"rotor spin-down (from {m.operation.speed_rpm:.0f} rpm)")
@@ -330,7 +304,7 @@ t_rolls = [float(t[np.argmax(np.abs(ref.slip_velocity_m_s[:, k]) < ref.meta["cas
 d_rate = np.gradient(ref.race_offset_m, t, axis=0)
 display(Markdown(
     f"Races reach rolling speed (|v_s| < v_reg) at **{t_rolls[0]:.3f} s** (TDB1) and **{t_rolls[1]:.3f} s** "
-    f"(TDB2). The rotor loses only {(omega0 - ref.rotor_speed_rad_s[-1]) * rpm:.1f} rpm: friction decelerates it only "
+    f"(TDB2). The rotor loses only {rad_s_to_rpm(omega0 - ref.rotor_speed_rad_s[-1]):.1f} rpm: friction decelerates it only "
     f"while the races slip, and the paper's equations carry no drag that would keep slowing it. "
     f"Largest race-offset rate neglected in $v_s$: {np.abs(d_rate).max() * 1e3:.1f} mm/s, during impacts, while "
     f"the slip is tens of m/s (so μ = μ_k regardless); after 0.5 s it is {np.abs(d_rate[t > 0.5]).max() * 1e3:.2f} mm/s, "
@@ -379,12 +353,12 @@ for name, val in lat.items():
     ax.plot(t, val * 1e3, lw=0.8, label=name)
 ax.set_xlabel("t [s]")
 ax.set_ylabel("energy [mJ]")
-ax.set_title(f"lateral and axial: gravity releases only tens of mJ ($mgc$ = {m.rotor.mass_kg * G_ACC * gap * 1e3:.1f} mJ across the gap)")
+ax.set_title(f"lateral and axial: gravity releases only tens of mJ ($mgc$ = {m.rotor.mass_kg * GRAVITY_M_S2 * gap * 1e3:.1f} mJ across the gap)")
 ax.legend(fontsize=8, loc="center right")
 fig.tight_layout()
 fig.savefig(figure_path("fig06_energy.png"), dpi=120)
 residual = np.max(np.abs(E["total"] - E["total"][0]))
-E_fall_total = m.rotor.mass_kg * G_ACC * gap
+E_fall_total = m.rotor.mass_kg * GRAVITY_M_S2 * gap
 display(Markdown(
     f"At 1 s: rotor spin energy lost {E_rot_lost[-1]:.1f} J, races hold {E_races[-1]:.1f} J, friction dissipated "
     f"{E['dissipated_friction'][-1]:.1f} J; gravity released {-E['gravity_potential'][-1] * 1e3:.1f} mJ, the axial "
@@ -419,52 +393,45 @@ assert abs(E["friction_on_race_translation"][-1]) < 0.05 * E_fall_total
 
 # %%
 m_paper = m.rotor.mass_kg                                   # Table 2: 32 kg
-v_imp = math.sqrt(2 * G_ACC * gap)
+v_imp = math.sqrt(2 * GRAVITY_M_S2 * gap)
 E_fall = 0.5 * m_b * v_imp ** 2
 F_u = m_paper * m.operation.eccentricity_m * omega0 ** 2
 F_tab = np.logspace(1, 7.5, 260)
-dc_tab = delta_c(F_tab)
+dc_tab = contact.penetration_for_force(F_tab, *contact_args)
 db_tab = -np.array([bearing.static_deflection(b, float(F))[1] for F in F_tab])
 V_tab = (contact_potential_energy(dc_tab, m.contact.E_Pa, m.contact.contact_length_m, gap)
          + ball_set_potential_energy(np.zeros_like(db_tab), -db_tab, bearing.SYMMETRIC_CAGE_ANGLE, b.n_balls,
                                      k_rb, b.radial_clearance_m))
 F_est = np.interp(E_fall, V_tab, F_tab)
-y_series = lambda F: gap + np.interp(F, F_tab, dc_tab + db_tab)          # noqa: E731  shaft y at force F
-V_of = lambda F: np.interp(F, F_tab, V_tab)                              # noqa: E731
-assert abs(F_u - 142.0) < 0.5 and abs(m_paper * G_ACC - 314.0) < 0.5
+assert abs(F_u - 142.0) < 0.5 and abs(m_paper * GRAVITY_M_S2 - 314.0) < 0.5
 
-rig, w_rig = run(t_end_s=0.012, n_modes=2, mu_kinetic=0.0, mu_static=0.0, eccentricity_m=0.0)
-flx, w_flx = run(t_end_s=0.012, mu_kinetic=0.0, mu_static=0.0, eccentricity_m=0.0)
-first_rig = [first_impact(rig, k)[0] for k in range(2)]
-first_flx = [first_impact(flx, k)[0] for k in range(2)]
+rig, w_rig = simulate_timed(DropCase(t_end_s=0.012, n_modes=2, mu_kinetic=0.0, mu_static=0.0, eccentricity_m=0.0))
+flx, w_flx = simulate_timed(DropCase(t_end_s=0.012, mu_kinetic=0.0, mu_static=0.0, eccentricity_m=0.0))
+first_rig = [first_impact(rig)[k].peak_N for k in range(2)]
+first_flx = [first_impact(flx)[k].peak_N for k in range(2)]
 
 phases = np.arange(8) * np.pi / 4
-ph_runs = [run(t_end_s=0.25, drop_phase_rad=float(p)) for p in phases]
+ph_runs = [simulate_timed(DropCase(t_end_s=0.25, drop_phase_rad=float(p))) for p in phases]
 ph_peak = np.array([[r.peaks()[f"peak_Fc_TDB{k + 1}_N"] for k in range(2)] for r, _ in ph_runs])
 ph_maxy = np.array([[r.peaks()[f"max_y_TDB{k + 1}_m"] for k in range(2)] for r, _ in ph_runs])
 w_ph = sum(w for _, w in ph_runs)
 
-
-def fmt2(vals, f="{:.0f}"):
-    return " | ".join(f.format(v) for v in vals)
-
-
-display(Markdown(f"""
-| | TDB1 (front) | TDB2 (rear) |
-|---|---|---|
-| static mass share $m_b$ [kg] (beam statics) | {fmt2(m_b, '{:.2f}')} |
-| static load $m_b g$ [N] | {fmt2(W_b)} |
-| unbalance share $m_b e\\omega^2$ [N] | {fmt2(m_b * m.operation.eccentricity_m * omega0 ** 2)} |
-| impact speed $\\sqrt{{2gc}}$ [mm/s] | {v_imp * 1e3:.1f} | {v_imp * 1e3:.1f} |
-| impact energy $\\tfrac12 m_b v^2$ [mJ] | {fmt2(E_fall * 1e3, '{:.1f}')} |
-| **estimate**: series-spring force storing that energy [N] | {fmt2(F_est)} |
-| sim: rigid rotor ($n$ = 2), no friction, no unbalance, first impact [N] | {fmt2(first_rig)} |
-| sim: flexible rotor, no friction, no unbalance, first impact [N] | {fmt2(first_flx)} |
-| sim: reference drop, first impact [N] | {fmt2([f[0] for f in first])} |
-| sim: reference drop, peak over 1 s [N] | {fmt2([pk['peak_Fc_TDB1_N'], pk['peak_Fc_TDB2_N']])} |
-| sim: peak over 0.25 s, 8 unbalance phases, min–max [N] | {ph_peak[:, 0].min():.0f}–{ph_peak[:, 0].max():.0f} | {ph_peak[:, 1].min():.0f}–{ph_peak[:, 1].max():.0f} |
-| synchronous whirl around the whole clearance, $m_b c\\,\\omega^2$ [N] | {fmt2(m_b * gap * omega0 ** 2)} |
-"""))
+per_tdb = [  # (quantity, TDB1, TDB2)
+    ("static mass share $m_b$ [kg] (beam statics)", *(f"{v:.2f}" for v in m_b)),
+    ("static load $m_b g$ [N]", *(f"{v:.0f}" for v in W_b)),
+    ("unbalance share $m_b e\\omega^2$ [N]", *(f"{v:.0f}" for v in m_b * m.operation.eccentricity_m * omega0 ** 2)),
+    ("impact speed $\\sqrt{2gc}$ [mm/s]", f"{v_imp * 1e3:.1f}", f"{v_imp * 1e3:.1f}"),
+    ("impact energy $\\tfrac12 m_b v^2$ [mJ]", *(f"{v * 1e3:.1f}" for v in E_fall)),
+    ("**estimate**: series-spring force storing that energy [N]", *(f"{v:.0f}" for v in F_est)),
+    ("sim: rigid rotor ($n$ = 2), no friction, no unbalance, first impact [N]", *(f"{v:.0f}" for v in first_rig)),
+    ("sim: flexible rotor, no friction, no unbalance, first impact [N]", *(f"{v:.0f}" for v in first_flx)),
+    ("sim: reference drop, first impact [N]", *(f"{v:.0f}" for v in first)),
+    ("sim: reference drop, peak over 1 s [N]", f"{pk['peak_Fc_TDB1_N']:.0f}", f"{pk['peak_Fc_TDB2_N']:.0f}"),
+    ("sim: peak over 0.25 s, 8 unbalance phases, min–max [N]",
+     *(f"{ph_peak[:, k].min():.0f}–{ph_peak[:, k].max():.0f}" for k in range(2))),
+    ("synchronous whirl around the whole clearance, $m_b c\\,\\omega^2$ [N]", *(f"{v:.0f}" for v in m_b * gap * omega0 ** 2)),
+]
+display(Markdown(markdown_table(["", "TDB1 (front)", "TDB2 (rear)"], per_tdb)))
 # the rigid rotor lands where the estimate says (within the pitch coupling of two simultaneous impacts)
 assert np.all(np.abs(np.array(first_rig) / F_est - 1) < 0.25)
 # rotor flexibility softens the first impact: the journal decelerates before the rest of the rotor does
@@ -493,10 +460,10 @@ rows = []
 need = {}
 for key, where in paper_F:
     F = paper[key]["value"]
-    dc = float(delta_c(F))
+    dc = contact.penetration_for_force(F, *contact_args)
     db = -bearing.static_deflection(b, F)[1]
     q = bearing.ball_loads(0.0, -db, bearing.SYMMETRIC_CAGE_ANGLE, b.n_balls, k_rb, b.radial_clearance_m)[1].max()
-    V = float(V_of(F))
+    V = float(np.interp(F, F_tab, V_tab))
     need[key] = V
     rows.append(f"| {where} | {F:.4g} | {dc * 1e6:.1f} | {db * 1e6:.0f} | {(gap + dc + db) * 1e3:.3f} | "
                 f"{(gap + dc) * 1e3:.3f} | {q / 1e3:.3g} | {V:.3g} | {V / E_fall[0]:.3g} | {math.sqrt(2 * V / m_b[0]):.3g} |")
@@ -510,7 +477,7 @@ for k in range(2):
     F_ser = float(np.interp(y_p - gap, dc_tab + db_tab, F_tab))
     F_eq5 = contact.normal_force(y_p - gap, m.contact.E_Pa, m.contact.contact_length_m, gap)
     rows.append(f"| TDB{k + 1} | {y_p * 1e3:.3f} | {pk[f'max_y_TDB{k + 1}_m'] * 1e3:.4f} | {F_ser / 1e3:.2f} | "
-                f"{F_eq5 / 1e3:.1f} | {float(V_of(F_ser)) / E_fall[k]:.3g} |")
+                f"{F_eq5 / 1e3:.1f} | {float(np.interp(F_ser, F_tab, V_tab)) / E_fall[k]:.3g} |")
 display(Markdown(
     "| TDB | paper max y [mm] | ours [mm] | force for the paper's y, series [kN] | force for the paper's y, "
     "Eq. 5 alone [kN] | energy for it / impact energy |\n|---|---|---|---|---|---|\n" + "\n".join(rows)))
@@ -520,7 +487,7 @@ display(Markdown(
     f"ISO 281 dynamic load rating of the bearing C = {C_dyn / 1e3:.1f} kN."))
 assert need["peak_Fc_TDB1_nosupport_fig12"] > 20 * E_fall[0]
 assert need["peak_Fc_TDB1"] > 500 * E_fall[0]
-assert float(delta_c(paper["peak_Fc_conclusions_nosupport"]["value"])) > 50 * gap
+assert contact.penetration_for_force(paper["peak_Fc_conclusions_nosupport"]["value"], *contact_args) > 50 * gap
 
 # %% [markdown]
 # ### Paper versus ours, and why they differ
@@ -583,29 +550,24 @@ assert float(delta_c(paper["peak_Fc_conclusions_nosupport"]["value"])) > 50 * ga
 
 # %%
 T_CONV = 0.25
-tol_runs = {rt: run(t_end_s=T_CONV, rtol=rt, atol_m=rt * 1e-5) for rt in (1e-4, 1e-5, 1e-6, 1e-7)}
+tol_runs = {rt: simulate_timed(DropCase(t_end_s=T_CONV, rtol=rt, atol_m=rt * 1e-5)) for rt in (1e-4, 1e-5, 1e-6, 1e-7)}
 W_SHORT = 0.03                               # first impact and its rebounds
 tight = tol_runs[1e-7][0]
-
-
-def window_peak(r, k, t_hi=W_SHORT):
-    sel = r.t <= t_hi
-    return refined_peak(r.t[sel], r.contact_force_N[sel, k])[1]
 
 
 rows = []
 for rt, (r, w) in tol_runs.items():
     p = r.peaks()
-    err = max(abs(window_peak(r, k) / window_peak(tight, k) - 1) for k in range(2))
+    err = max(abs(impact_peak(r, W_SHORT)[k] / impact_peak(tight, W_SHORT)[k] - 1) for k in range(2))
     rows.append(f"| {rt:.0e} | {r.stats['steps']} | {r.stats['rejected']} | {w:.2f} ({r.stats['wall_s']:.2f}) | "
-                f"{window_peak(r, 0):.1f} / {window_peak(r, 1):.1f} | {100 * err:.3f} % | "
+                f"{impact_peak(r, W_SHORT)[0]:.1f} / {impact_peak(r, W_SHORT)[1]:.1f} | {100 * err:.3f} % | "
                 f"{p['peak_Fc_TDB1_N']:.0f} / {p['peak_Fc_TDB2_N']:.0f} | "
                 f"{p['max_y_TDB1_m'] * 1e6:.2f} / {p['max_y_TDB2_m'] * 1e6:.2f} |")
 display(Markdown(
     f"| rtol | steps | rejected | wall (integrator) [s] | peak $F_c$ in the first {W_SHORT * 1e3:.0f} ms, TDB1 / TDB2 [N] | "
     f"vs rtol 1e-7 | peak $F_c$ over {T_CONV} s [N] | max y over {T_CONV} s [µm] |\n"
     "|---|---|---|---|---|---|---|---|\n" + "\n".join(rows)))
-err_default = max(abs(window_peak(tol_runs[DropCase().rtol][0], k) / window_peak(tight, k) - 1) for k in range(2))
+err_default = max(abs(impact_peak(tol_runs[DropCase().rtol][0], W_SHORT)[k] / impact_peak(tight, W_SHORT)[k] - 1) for k in range(2))
 assert err_default < 0.02                    # the issue's accuracy target, on the short window
 
 # %% [markdown]
@@ -627,11 +589,11 @@ assert err_default < 0.02                    # the issue's accuracy target, on t
 
 # %%
 mode_list = sorted({2, 4, 6, n_default, 8, 10})
-mode_runs = {n: run(t_end_s=T_CONV, n_modes=n) for n in mode_list}
+mode_runs = {n: simulate_timed(DropCase(t_end_s=T_CONV, n_modes=n)) for n in mode_list}
 rows = []
 for n, (r, w) in mode_runs.items():
     p = r.peaks()
-    fi = [first_impact(r, k)[0] for k in range(2)]
+    fi = [first_impact(r)[k].peak_N for k in range(2)]
     rows.append(f"| {n}{' (default)' if n == n_default else ''} | {ff[n - 1]:.0f} | {r.stats['steps']} | "
                 f"{w:.2f} ({r.stats['wall_s']:.2f}) | "
                 f"{fi[0]:.0f} / {fi[1]:.0f} | {p['peak_Fc_TDB1_N']:.0f} / {p['peak_Fc_TDB2_N']:.0f} | "
@@ -641,8 +603,8 @@ display(Markdown(
     f"peak over {T_CONV} s [N] | max y [µm] | regime |\n|---|---|---|---|---|---|---|---|\n" + "\n".join(rows)))
 assert classify(mode_runs[2][0]).label == ("backward_whirl", "backward_whirl")     # the rigid rotor whirls
 assert set(classify(mode_runs[n_default][0]).label) <= {"bouncing", "rolling"}      # the flexible one does not
-fi_def = np.array([first_impact(mode_runs[n_default][0], k)[0] for k in range(2)])
-fi_10 = np.array([first_impact(mode_runs[10][0], k)[0] for k in range(2)])
+fi_def = np.array([first_impact(mode_runs[n_default][0])[k].peak_N for k in range(2)])
+fi_10 = np.array([first_impact(mode_runs[10][0])[k].peak_N for k in range(2)])
 assert np.all(np.abs(fi_def / fi_10 - 1) < 0.04)
 for n in mode_list:
     if n >= 6:
@@ -655,18 +617,20 @@ for n in mode_list:
 # exactly that static flexibility (`fe.modal_reduction(residual_nodes=...)`, notebook 01):
 
 # %%
-res_runs = {n: run(t_end_s=0.012, n_modes=n, residual_flexibility=True) for n in (5, n_default, 10)}
-plain_runs = {n: run(t_end_s=0.012, n_modes=n) for n in (5, n_default, 10, 14)}
-peak12 = lambda r: r.contact_force_N.max(axis=0)  # noqa: E731  (only the first impact happens by 12 ms)
-rows = [f"| {n} | plain | {peak12(r)[0]:.0f} / {peak12(r)[1]:.0f} | {r.stats['steps']} |" for n, (r, w) in plain_runs.items()]
-rows += [f"| {n} | + residual vectors | {peak12(r)[0]:.0f} / {peak12(r)[1]:.0f} | {r.stats['steps']} |"
+res_runs = {n: simulate_timed(DropCase(t_end_s=0.012, n_modes=n, residual_flexibility=True)) for n in (5, n_default, 10)}
+plain_runs = {n: simulate_timed(DropCase(t_end_s=0.012, n_modes=n)) for n in (5, n_default, 10, 14)}
+# peak over 12 ms as recorded: only the first impact happens by then
+plain12 = {n: r.contact_force_N.max(axis=0) for n, (r, w) in plain_runs.items()}
+res12 = {n: r.contact_force_N.max(axis=0) for n, (r, w) in res_runs.items()}
+rows = [f"| {n} | plain | {plain12[n][0]:.0f} / {plain12[n][1]:.0f} | {r.stats['steps']} |" for n, (r, w) in plain_runs.items()]
+rows += [f"| {n} | + residual vectors | {res12[n][0]:.0f} / {res12[n][1]:.0f} | {r.stats['steps']} |"
          for n, (r, w) in res_runs.items()]
 display(Markdown("| modes per plane | basis | first impact TDB1 / TDB2 [N] | steps to 12 ms |\n|---|---|---|---|\n"
                  + "\n".join(rows)))
-conv = peak12(res_runs[10][0])
-assert np.all(np.abs(peak12(res_runs[n_default][0]) / conv - 1) < 0.005)   # converged with residual vectors
-assert np.all(np.abs(peak12(plain_runs[14][0]) / conv - 1) < 0.01)          # plain modes approach it ...
-assert np.all(np.abs(peak12(plain_runs[n_default][0]) / conv - 1) < 0.05)   # ... the default within 5 %
+conv = res12[10]
+assert np.all(np.abs(res12[n_default] / conv - 1) < 0.005)   # converged with residual vectors
+assert np.all(np.abs(plain12[14] / conv - 1) < 0.01)          # plain modes approach it ...
+assert np.all(np.abs(plain12[n_default] / conv - 1) < 0.05)   # ... the default within 5 %
 
 # %% [markdown]
 # With the residual vectors the first impact is converged from five or seven modes on; the
@@ -692,17 +656,17 @@ assert np.all(np.abs(peak12(plain_runs[n_default][0]) / conv - 1) < 0.05)   # ..
 
 # %%
 T_FR = 0.4
-vreg_runs = {v: run(t_end_s=T_FR, slip_velocity_reg_m_s=v) for v in (0.2, 0.05, 0.01, 0.003)}
+vreg_runs = {v: simulate_timed(DropCase(t_end_s=T_FR, slip_velocity_reg_m_s=v)) for v in (0.2, 0.05, 0.01, 0.003)}
 rows = []
 for v, (r, w) in vreg_runs.items():
     p = r.peaks()
-    fi = [first_impact(r, k)[0] for k in range(2)]
+    fi = [first_impact(r)[k].peak_N for k in range(2)]
     roll = [float(r.t[np.argmax(r.race_speed_rad_s[:, k] * R_i >= 0.99 * r.rotor_speed_rad_s * R_s)]) for k in range(2)]
     ratio = r.race_speed_rad_s[-1] * R_i / (r.rotor_speed_rad_s[-1] * R_s)
     rows.append(f"| {v} | {r.stats['steps']} | {r.stats['rejected']} | {w:.2f} ({r.stats['wall_s']:.2f}) | "
                 f"{fi[0]:.0f} / {fi[1]:.0f} | "
                 f"{p['peak_Fc_TDB1_N']:.0f} / {p['peak_Fc_TDB2_N']:.0f} | {roll[0]:.3f} / {roll[1]:.3f} | "
-                f"{ratio[0]:.5f} / {ratio[1]:.5f} | {r.rotor_speed_rad_s[-1] * rpm:.1f} |")
+                f"{ratio[0]:.5f} / {ratio[1]:.5f} | {rad_s_to_rpm(r.rotor_speed_rad_s[-1]):.1f} |")
 display(Markdown(
     f"| $v_{{reg}}$ [m/s] | steps | rejected | wall (integrator) [s] | first impact [N] | peak over {T_FR} s [N] | "
     f"race at 99 % of rolling [s] | $\\omega_i R_i / \\omega R_s$ at {T_FR} s | rotor [rpm] |\n"
@@ -710,7 +674,7 @@ display(Markdown(
 v_ref = vreg_runs[0.003][0]
 for v, (r, _) in vreg_runs.items():
     for k in range(2):
-        assert abs(first_impact(r, k)[0] / first_impact(v_ref, k)[0] - 1) < 0.01
+        assert abs(first_impact(r)[k].peak_N / first_impact(v_ref)[k].peak_N - 1) < 0.01
     assert np.allclose(r.race_speed_rad_s[-1] * R_i, r.rotor_speed_rad_s[-1] * R_s, rtol=2e-3)
     assert abs(r.rotor_speed_rad_s[-1] / v_ref.rotor_speed_rad_s[-1] - 1) < 1e-4
 
@@ -741,7 +705,7 @@ ax.legend(fontsize=8)
 ax = axs[1]
 ns = np.array(mode_list)
 for k in range(2):
-    ax.plot(ns, [first_impact(mode_runs[n][0], k)[0] for n in ns], "o-", color=f"C{k}", label=f"first impact TDB{k + 1}")
+    ax.plot(ns, [first_impact(mode_runs[n][0])[k].peak_N for n in ns], "o-", color=f"C{k}", label=f"first impact TDB{k + 1}")
     ax.plot(ns, [mode_runs[n][0].peaks()[f"peak_Fc_TDB{k + 1}_N"] for n in ns], "x--", color=f"C{k}",
             label=f"peak over {T_CONV} s TDB{k + 1}")
 ax.axvline(n_default, color="k", ls=":", lw=0.8)
@@ -794,7 +758,7 @@ tg = np.linspace(0.4, 1.0, 2 ** 14)
 xg = np.interp(tg, t, x[:, 0])
 spec = np.abs(np.fft.rfft(xg - xg.mean()))
 f_rock = np.fft.rfftfreq(tg.size, tg[1] - tg[0])[np.argmax(spec)]
-f_pend = math.sqrt(G_ACC / gap) / (2 * math.pi)
+f_pend = math.sqrt(GRAVITY_M_S2 / gap) / (2 * math.pi)
 fig, axs = plt.subplots(1, 2, figsize=(13, 4.2))
 for k in range(2):
     axs[0].plot(tc, np.degrees(psi[:, k]), lw=0.7, label=f"TDB{k + 1}")
@@ -856,8 +820,8 @@ assert abs(f_rock / f_pend - 1) < 0.05                  # rocking like a pendulu
 
 # %%
 seized_machine = dataclasses.replace(m, bearing=dataclasses.replace(b, inner_race_inertia_kg_m2=1.0))
-whirl_free, w_wf = run(mu_kinetic=0.3, t_end_s=0.3)
-whirl_seized, w_ws = run(machine=seized_machine, mu_kinetic=0.3, t_end_s=0.2)
+whirl_free, w_wf = simulate_timed(DropCase(mu_kinetic=0.3, t_end_s=0.3))
+whirl_seized, w_ws = simulate_timed(DropCase(machine=seized_machine, mu_kinetic=0.3, t_end_s=0.2))
 rows = []
 for name, r in (("free race, μ_k 0.3", whirl_free), ("seized race, μ_k 0.3", whirl_seized)):
     c = classify(r)
@@ -909,10 +873,10 @@ claims = [
     ("max y, TDB1 / TDB2 [mm]", f"{pk['max_y_TDB1_m'] * 1e3:.4f} / {pk['max_y_TDB2_m'] * 1e3:.4f}", "0.121 / 0.159"),
     ("peak contact force over 1 s, TDB1 / TDB2 [kN]", f"{pk['peak_Fc_TDB1_N'] / 1e3:.2f} / {pk['peak_Fc_TDB2_N'] / 1e3:.2f}",
      "121 / 103 (Fig. 10); 18.07 / 14.19 (Fig. 12); 18 070 = 1.807e7 N (Concl.)"),
-    ("first impact, TDB1 / TDB2 [kN]", f"{first[0][0] / 1e3:.2f} / {first[1][0] / 1e3:.2f}", "—"),
+    ("first impact, TDB1 / TDB2 [kN]", f"{first[0] / 1e3:.2f} / {first[1] / 1e3:.2f}", "—"),
     ("hand estimate ½ m_b v² into the series spring [kN]", f"{F_est[0] / 1e3:.2f} / {F_est[1] / 1e3:.2f}", "—"),
     ("races rolling after [s]", f"{t_rolls[0]:.3f} / {t_rolls[1]:.3f}", "—"),
-    ("rotor speed after 1 s [rpm]", f"{ref.rotor_speed_rad_s[-1] * rpm:.1f}", "—"),
+    ("rotor speed after 1 s [rpm]", f"{rad_s_to_rpm(ref.rotor_speed_rad_s[-1]):.1f}", "—"),
     ("whirl, reference drop", "none: bouncing, then rolling at the bottom", "none: erratic bouncing"),
     ("whirl, μ_k 0.3 free race / seized race", "backward whirl (§5b)", "—"),
     ("peak error, rtol 1e-5 vs 1e-7, first 30 ms", f"{100 * err_default:.3f} %", "—"),
@@ -922,7 +886,7 @@ display(Markdown("| quantity | ours | paper |\n|---|---|---|\n" + "\n".join(f"| 
 for k in range(2):
     y_max = pk[f"max_y_TDB{k + 1}_m"]
     assert gap < y_max < gap + 15e-6                     # gap + penetration + ball-set deflection
-    assert y_max < y_series(2.5e3)                       # consistent with the peak forces through the series spring
+    assert y_max < gap + np.interp(2.5e3, F_tab, dc_tab + db_tab)                       # consistent with the peak forces through the series spring
     assert 1.2e3 < pk[f"peak_Fc_TDB{k + 1}_N"] < 3.0e3
 assert ref.rotor_speed_rad_s[-1] < omega0 and ref.rotor_speed_rad_s[-1] > 0.99 * omega0
 total_wall = wall_ref + w_rig + w_flx + w_ph + sum(w for _, w in tol_runs.values()) + \
@@ -946,19 +910,18 @@ print(f"simulation wall time in this notebook: {total_wall:.1f} s")
 # Solution 1. Same energy balance as the axial impact of chapter 05 with F = m_b g and g = c:
 # m_b g (c + d) = K_b d^2 / 2. Half the rotor on the Table 3 stiffness gives ~1.2 kN, the order of the
 # simulated first impacts; the paper's 18-121 kN would need gaps of metres.
-from rotordrop.params import load_machine as _load
 from rotordrop.thrust import first_impact_peak_force as _peak
-_m = _load()
-W = 0.5 * _m.rotor.mass_kg * 9.80665
-F1 = W * (1 + np.sqrt(1 + 2 * 1.32e8 * _m.operation.air_gap_m / W))
+K_b = paper["Kb"]["value"]                                  # Table 3: 1.32e8 N/m
+W = 0.5 * m.rotor.mass_kg * GRAVITY_M_S2
+F1 = W * (1 + np.sqrt(1 + 2 * K_b * gap / W))
 print(f"linear-spring first impact for half the rotor: {F1:.0f} N")
-assert abs(F1 - _peak(W, _m.operation.air_gap_m, 1.32e8)) < 1e-9 * F1
+assert abs(F1 - _peak(W, gap, K_b)) < 1e-9 * F1
 assert 500 < F1 < 3000
 
 # %% tags=["hide-cell"]
 # Solution 2. Omega^2 scaling: a quarter, 36 N at 9000 rpm, against kilonewton impacts and a 314 N weight:
 # the unbalance steers where the journal lands, not how hard.
-Fu = _m.rotor.mass_kg * _m.operation.eccentricity_m * (18000 * 2 * np.pi / 60) ** 2
-Fu_half = _m.rotor.mass_kg * _m.operation.eccentricity_m * (9000 * 2 * np.pi / 60) ** 2
+Fu = m.rotor.mass_kg * m.operation.eccentricity_m * rpm_to_rad_s(18000.0) ** 2
+Fu_half = m.rotor.mass_kg * m.operation.eccentricity_m * rpm_to_rad_s(9000.0) ** 2
 print(f"unbalance force {Fu:.0f} N at 18000 rpm, {Fu_half:.1f} N at 9000 rpm")
 assert abs(Fu - 142) < 1 and abs(Fu_half / Fu - 0.25) < 1e-12

@@ -28,8 +28,10 @@ play of the inner ring, Harris' "diametral clearance" -- so a centred ring has `
 every ball. The force on the inner race is ``F = -sum Q_j e_j``; ``ball_set_force_stiffness`` also
 returns the exact, symmetric ``K = -dF/dd = sum 1.5 k_rb sqrt(delta_j) e_j e_j^T``.
 
-The kernel functions ``ball_set_force`` and ``ball_set_force_stiffness`` are plain scalar Python on
-``math`` only (numba-compilable, self-contained, never raise). Everything else validates its input.
+The kernel function ``ball_set_force_stiffness`` is plain scalar Python on ``math`` only
+(numba-compilable, self-contained, never raises); the drop kernel compiles it, and
+``ball_set_force`` is its force part (one loop over the balls, one copy of the law). Everything
+else validates its input.
 
 >>> from rotordrop.params import load_machine
 >>> b = load_machine().bearing
@@ -313,26 +315,7 @@ def ball_set_force(dx, dy, cage_angle, n_balls, k_rb, clearance):
     >>> abs(fx) < 1e-9, fy > 0, round(q, 3)
     (True, True, 7.6)
     """
-    fx = 0.0
-    fy = 0.0
-    qmax = 0.0
-    half = 0.5 * clearance
-    # ball directions by rotating the first one ball pitch at a time: two trig calls, not 2 Z
-    step = 2.0 * math.pi / n_balls
-    cs = math.cos(step)
-    ss = math.sin(step)
-    c = math.cos(cage_angle)
-    s = math.sin(cage_angle)
-    for j in range(n_balls):
-        if j > 0:
-            c, s = c * cs - s * ss, s * cs + c * ss
-        d = dx * c + dy * s - half
-        if d > 0.0:
-            q = k_rb * d * math.sqrt(d)
-            fx -= q * c
-            fy -= q * s
-            if q > qmax:
-                qmax = q
+    fx, fy, _, _, _, qmax = ball_set_force_stiffness(dx, dy, cage_angle, n_balls, k_rb, clearance)
     return fx, fy, qmax
 
 

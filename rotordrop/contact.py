@@ -1,10 +1,12 @@
 """Shaft / inner-race contact and friction (paper 2.1.1, Eqs. 2-13).
 
 Kernel functions (``penetration``, ``normal_force``, ``normal_force_derivative``,
-``friction_coefficient``, ``slip_velocity``, ``contact_force``) are plain scalar Python on
-``math`` only, so the drop engine can compile them with ``numba.njit`` and plain Python can call
-them unchanged. Each is self-contained (no calls to other module functions: numba cannot call an
-un-jitted Python function) and never raises; inputs are checked once by ``check_contact`` or by
+``friction_coefficient``, ``slip_velocity``) are plain scalar Python on ``math`` only, so the
+drop engine compiles them with ``numba.njit`` (``drop.kernel``) and plain Python calls them
+unchanged: one copy of each law. Each is self-contained (no calls to other module functions:
+numba cannot call an un-jitted Python function) and never raises. ``contact_force`` composes
+them into the force on the shaft (Python only; the kernel composes them itself, around its
+quasi-static race). Inputs are checked once by ``check_contact`` or by
 ``rotordrop.params.ContactParams``. ``normal_force_curve`` and ``friction_curve`` are validated
 array conveniences for notebooks.
 
@@ -154,7 +156,7 @@ def contact_force(x, y, vx, vy, omega_shaft, omega_race, shaft_radius, race_radi
     ``(fx, fy) = -fn n - ft t`` with ``n = (cos psi, sin psi)``, ``psi = atan2(y, x)`` (Eq. 4),
     ``t = (-sin psi, cos psi)``: this is Eqs. 2-3 with ``F_n = -fn`` and ``F_t = -ft`` (see the
     module docstring). Everything is 0 while the gap is open; ``v_slip`` is reported whenever
-    the centres do not coincide. The same arithmetic as the functions above, inlined for numba.
+    the centres do not coincide. Built from the functions above (the laws the kernel compiles).
 
     >>> contact_force(0.0, -0.5e-4, 0.0, 0.0, 1e3, 0.0, 0.0299, 0.03, 208e9, 0.013, 0.1, 0.15, 0.05)[:4]
     (0.0, 0.0, 0.0, 0.0)
@@ -163,19 +165,14 @@ def contact_force(x, y, vx, vy, omega_shaft, omega_race, shaft_radius, race_radi
     r = math.sqrt(x * x + y * y)
     if r <= 0.0:
         return 0.0, 0.0, 0.0, 0.0, 0.0
-    nx = x / r
+    nx = x / r                                                   # Eq. 4
     ny = y / r
-    v_slip = -ny * vx + nx * vy + omega_shaft * shaft_radius - omega_race * race_radius
-    delta = r - radial_gap
+    v_slip = slip_velocity(nx, ny, vx, vy, omega_shaft, omega_race, shaft_radius, race_radius)
+    delta = r - radial_gap                                       # Eq. 6
     if delta <= 0.0:
         return 0.0, 0.0, 0.0, 0.0, v_slip
-    fn = 0.5 * math.pi * delta * E * length * math.sqrt(delta / (2.0 * (radial_gap + delta)))
-    a = abs(v_slip)
-    if a <= v_reg:
-        mu = mu_static * v_slip / v_reg
-    else:
-        mu = math.copysign(mu_kinetic + (mu_static - mu_kinetic) * math.exp(-(a - v_reg) / v_reg), v_slip)
-    ft = mu * fn
+    fn = normal_force(delta, E, length, radial_gap)             # Eq. 5
+    ft = friction_coefficient(v_slip, mu_kinetic, mu_static, v_reg) * fn   # Eq. 12
     # -fn n - ft t with t = (-ny, nx)
     fx = -fn * nx + ft * ny
     fy = -fn * ny - ft * nx
@@ -210,6 +207,29 @@ def normal_force_curve(delta, E, length, radial_gap):
     check_contact(E, length, radial_gap, 0.0, 0.0, 1.0)
     d = np.asarray(delta, dtype=float)
     return np.array([normal_force(float(v), E, length, radial_gap) for v in d.ravel()]).reshape(d.shape)
+
+
+def penetration_for_force(force, E, length, radial_gap):
+    """Inverse of Eq. 5: the penetration [m] at which the contact carries ``force`` [N].
+
+    Eq. 5 rises monotonically from 0, so each force > 0 has one penetration; it is found by
+    bisection in log(delta) between 1e-14 m and 1 m (to 1e-12 relative). Scalars or arrays.
+
+    >>> E, L, c = 2.1e11, 0.02, 1e-4
+    >>> d = penetration_for_force(1500.0, E, L, c)
+    >>> round(d * 1e6, 4), round(normal_force(d, E, L, c), 6)
+    (2.1943, 1500.0)
+    """
+    f = np.asarray(force, dtype=float)
+    if np.any(~np.isfinite(f)) or np.any(f <= 0):
+        raise ValueError(f"penetration_for_force: force = {force!r}; accepted: finite values > 0 N")
+    lo, hi = np.full(f.shape, math.log(1e-14)), np.full(f.shape, 0.0)
+    for _ in range(60):                               # 2^-60 of 32 in log: well below 1e-12
+        mid = 0.5 * (lo + hi)
+        above = normal_force_curve(np.exp(mid), E, length, radial_gap) > f
+        hi, lo = np.where(above, mid, hi), np.where(above, lo, mid)
+    d = np.exp(0.5 * (lo + hi))
+    return d if d.ndim else float(d)
 
 
 def friction_curve(v_slip, mu_kinetic, mu_static, v_reg):

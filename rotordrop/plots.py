@@ -33,6 +33,68 @@ def orbit(result, bearing: int, ax=None, clearance_m=None, unit=1e-3, **kw):
     return ax
 
 
+def history(result, field: str, bearing: int, ax=None, component=None, t_max_s=None, scale=1.0,
+            absolute=False, **kw):
+    """One recorded ``DropResult`` field of one TDB against time, e.g. Fig. 9 / Fig. 10 panels.
+
+    Parameters
+    ----------
+    field : str
+        A per-TDB history, ``(n, 2)`` (``"contact_force_N"``) or ``(n, 2, 2)``
+        (``"displacement_m"``, then ``component`` 0 = x, 1 = y).
+    t_max_s : float, optional
+        Plot only ``t <= t_max_s`` (a zoom on the impacts).
+    scale : float
+        Multiplies the values (1e3 for mm, 1e-3 for kN).
+    absolute : bool
+        Plot ``|value|`` (friction force).
+    **kw
+        Passed to ``ax.plot`` (``lw`` defaults to 0.6).
+
+    >>> from rotordrop.drop.diagnostics import synthetic_result
+    >>> t = np.linspace(0, 0.1, 11)
+    >>> r = synthetic_result(t, np.zeros((11, 2)), np.full(11, 10.0), 0.0)
+    >>> len(history(r, "contact_force_N", 0, t_max_s=0.05).lines[0].get_xdata())
+    6
+    """
+    ax = _ax(ax)
+    values = np.asarray(getattr(result, field))[:, bearing]
+    if component is not None:
+        values = values[:, component]
+    sel = slice(None) if t_max_s is None else np.asarray(result.t) <= t_max_s
+    values = values[sel] * scale
+    kw.setdefault("lw", 0.6)
+    ax.plot(np.asarray(result.t)[sel], np.abs(values) if absolute else values, **kw)
+    ax.set_xlabel("t [s]")
+    return ax
+
+
+def campbell(camp, ax=None, unit_hz=True, running_speed=None):
+    """Campbell diagram of a ``fe.CampbellResult``: forward / backward whirl points and the 1x line.
+
+    ``unit_hz`` plots both axes in Hz (else rad/s); ``running_speed`` (same unit) adds a
+    vertical line.
+    """
+    ax = _ax(ax)
+    scale = 1.0 / (2 * np.pi) if unit_hz else 1.0
+    sp = np.asarray(camp.speeds_rad_s) * scale
+    for j in range(camp.frequencies_rad_s.shape[1]):
+        f = camp.frequencies_rad_s[:, j] * scale
+        fw = camp.whirl[:, j] == "forward"
+        ax.scatter(sp[fw], f[fw], s=6, c="tab:blue")
+        ax.scatter(sp[~fw], f[~fw], s=6, c="tab:orange")
+    ax.scatter([], [], c="tab:blue", label="forward whirl")
+    ax.scatter([], [], c="tab:orange", label="backward whirl")
+    ax.plot(sp, sp, "k--", lw=1, label="1× (synchronous)")
+    unit = "Hz" if unit_hz else "rad/s"
+    if running_speed is not None:
+        ax.axvline(running_speed, color="tab:red", lw=1.5, label=f"running speed {running_speed:g} {unit}")
+    ax.set_xlabel(f"rotor speed [{unit}]")
+    ax.set_ylabel(f"damped natural frequency [{unit}]")
+    ax.set_xlim(0, sp[-1])
+    return ax
+
+
 def displacement(result, bearing: int, ax=None, unit=1e-3):
     """x and y of the shaft centre at one TDB against time."""
     ax = _ax(ax)

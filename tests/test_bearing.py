@@ -213,6 +213,7 @@ def test_static_deflection_rejects_bad_load(brg):
 def test_bearing_kernels_compile_with_numba_and_agree():
     numba = pytest.importorskip("numba")
     args = (1e-7, -1e-6, 0.3, 27, K_RB, 1e-6)
-    for name in ("ball_set_force", "ball_set_force_stiffness"):
-        py = getattr(b, name)
-        assert numba.njit(py)(*args) == pytest.approx(py(*args), rel=1e-13), name
+    py = b.ball_set_force_stiffness          # the one the kernel compiles; ball_set_force is its force part
+    assert numba.njit(py)(*args) == pytest.approx(py(*args), rel=1e-13)
+    fx, fy, _, _, _, qmax = py(*args)
+    assert b.ball_set_force(*args) == (fx, fy, qmax)

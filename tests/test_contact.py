@@ -124,8 +124,7 @@ def test_kernels_compile_with_numba_and_agree():
         "normal_force_derivative": (2e-6, E, L, GAP),
         "friction_coefficient": (0.07, MUK, MUS, VREG),
         "slip_velocity": (0.6, -0.8, 0.1, 0.2, 1000.0, 10.0, RS, RI),
-        "contact_force": (1e-5, -1.02e-4, 0.1, 0.2, 1000.0, 10.0, RS, RI, E, L, MUK, MUS, VREG),
-    }
+    }   # contact_force composes these in Python (one copy of each law); the kernel compiles the laws
     for name, args in cases.items():
         py = getattr(c, name)
         jit = numba.njit(py)

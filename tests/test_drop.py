@@ -31,9 +31,7 @@ def test_balanced_nonspinning_rotor_rests_on_beam_static_loads():
     r = simulate(case)
     rotor = fe.Rotor.from_machine(m)
     weight = rotor.mass_kg * GRAVITY_M_S2
-    z1, z2 = (rotor.node_z_m[n] for n in m.rotor.tdb_nodes)
-    zc = rotor.center_of_mass_m
-    expected = np.array([weight * (z2 - zc) / (z2 - z1), weight * (zc - z1) / (z2 - z1)])
+    expected = rotor.static_reactions(m.rotor.tdb_nodes)
     tail = r.t > 0.35
     final = r.contact_force_N[tail].mean(axis=0)
     assert np.allclose(final.sum(), weight, rtol=0.01)

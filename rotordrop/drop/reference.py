@@ -5,6 +5,10 @@ Two uses: the baseline that ``python -m rotordrop bench`` integrates with
 compiled kernel evaluates the equations it claims (the tests compare both at random states).
 Matrix products and the ball set are vectorised; the inner-race equilibrium is solved by Newton's
 method on the 2x2 system written with NumPy arrays.
+
+Independent on purpose: the ball-set geometry and loads are written here again with NumPy
+rather than called from ``bearing`` (which the kernel compiles), so that a mistake in one copy
+shows up as a disagreement in the tests instead of being shared by both. Keep it independent.
 """
 from __future__ import annotations
 

@@ -198,3 +198,16 @@ def _assemble(case, model, t, y, aux, stats, wall_s, stopped=None) -> DropResult
         amb_displacement_m=amb, stopped=stopped, events=_overload_events(case, t, col(A_QMAX)),
         meta={"case": case.as_dict(), "versions": _versions(), "support": vars(model.support)
               if hasattr(model.support, "__dict__") else str(model.support)})
+
+
+def simulate_timed(case: DropCase, **kw) -> tuple:
+    """``(simulate(case, **kw), wall seconds)``: one drop and what it cost, setup and recording
+    included (``result.stats["wall_s"]`` is the integrator alone). Book chapters report both.
+
+    >>> r, wall = simulate_timed(DropCase(t_end_s=1e-3))
+    >>> r.t[-1], wall > 0
+    (0.001, True)
+    """
+    t0 = time.perf_counter()
+    result = simulate(case, **kw)
+    return result, time.perf_counter() - t0

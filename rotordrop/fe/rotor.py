@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg as sla
 
-from ..params import Material
+from ..params import GRAVITY_M_S2, Material
 from ..validation import check_choice, check_int, check_real
 from .element import section_properties, shaft_element
 from .reduction import modal_reduction
@@ -100,6 +100,32 @@ class CampbellResult:
     speeds_rad_s: np.ndarray
     frequencies_rad_s: np.ndarray
     whirl: np.ndarray
+
+    def critical_speeds(self, order: float = 1.0) -> list:
+        """Crossings of each branch with the line ``frequency = order x speed``: critical speeds.
+
+        Linear interpolation between the two speeds that bracket a sign change of
+        ``frequency - order * speed`` along each sorted branch; the whirl direction is the one
+        at the upper bracketing speed.
+
+        Returns
+        -------
+        list of (speed_rad_s, whirl)
+            In branch order, then speed order.
+
+        >>> c = CampbellResult(np.array([0.0, 10.0]), np.array([[5.0], [7.0]]),
+        ...                    np.array([["forward"], ["forward"]]))
+        >>> [(round(s, 4), w) for s, w in c.critical_speeds()]
+        [(6.25, 'forward')]
+        """
+        speeds = np.asarray(self.speeds_rad_s, dtype=float)
+        out = []
+        for j in range(self.frequencies_rad_s.shape[1]):
+            d = self.frequencies_rad_s[:, j] - order * speeds
+            for i in np.flatnonzero(np.sign(d[:-1]) != np.sign(d[1:])):
+                s = speeds[i] - d[i] * (speeds[i + 1] - speeds[i]) / (d[i + 1] - d[i])
+                out.append((float(s), str(self.whirl[i + 1, j])))
+        return out
 
 
 def _element_list(elements):
@@ -223,6 +249,36 @@ class Rotor:
         disks = [Disk(node=d.node, mass=d.mass_kg, Id=d.Id_kg_m2, Ip=d.Ip_kg_m2)
                  for d in machine.rotor.disks]
         return cls(machine.rotor.elements, machine.material, disks=disks, bearings=bearings)
+
+    def static_reactions(self, nodes, gravity_m_s2: float = GRAVITY_M_S2) -> np.ndarray:
+        """Static support forces [N] (upwards) at two ``nodes`` holding the rigid rotor's weight.
+
+        Beam statics (lever rule about the centre of mass): ``W (z2 - zc) / (z2 - z1)`` at
+        ``nodes[0]`` and ``W (zc - z1) / (z2 - z1)`` at ``nodes[1]``, ``W = m g``; they sum to the
+        weight. Divide by ``gravity_m_s2`` for each support's static mass share.
+
+        Returns
+        -------
+        ndarray, shape (2,)
+
+        >>> from rotordrop.params import load_machine
+        >>> m = load_machine()
+        >>> r = Rotor.from_machine(m)
+        >>> W = r.static_reactions(m.rotor.tdb_nodes)
+        >>> W.round(1), bool(np.isclose(W.sum(), r.mass_kg * GRAVITY_M_S2))
+        (array([171. , 142.6]), True)
+        """
+        nodes = tuple(nodes)
+        if len(nodes) != 2:
+            raise ValueError(f"Rotor.static_reactions: nodes = {nodes!r}; accepted: two node indices")
+        for k, n in enumerate(nodes):
+            check_int("Rotor.static_reactions", f"nodes[{k}]", n, 0, self.n_nodes - 1)
+        z1, z2 = (self.node_z_m[n] for n in nodes)
+        if z1 == z2:
+            raise ValueError(f"Rotor.static_reactions: nodes = {nodes!r} are at the same axial position")
+        share2 = (self.center_of_mass_m - z1) / (z2 - z1)
+        weight = self.mass_kg * float(gravity_m_s2)
+        return weight * np.array([1.0 - share2, share2])
 
     def with_bearings(self, bearings):
         """The same shaft and disks on other bearings (a new ``Rotor``)."""
