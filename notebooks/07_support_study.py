@@ -55,8 +55,8 @@ from rotordrop.cache import cache_dir
 from rotordrop.drop import DropCase
 from rotordrop.params import load_machine
 from rotordrop.summary import support_study as study
-from rotordrop.support import resolve_support, ring_stiffness
-from rotordrop.sweep import grid, run_sweep, with_support
+from rotordrop.support import resolve_support, ring_stiffness, with_support
+from rotordrop.sweep import grid, run_sweep
 
 m = load_machine()
 gap = m.operation.air_gap_m
@@ -250,7 +250,7 @@ display(Markdown(
 # ## Beyond the paper: how much damping would matter
 #
 # Table 5's damping ratios are those of a bare metal ring. The same $K_s$ with $\zeta$ = 0.1 and 0.3 (an
-# elastomer or squeeze-film class of support; a custom configuration built with `rotordrop.sweep.with_support`,
+# elastomer or squeeze-film class of support; a custom configuration built with `rotordrop.support.with_support`,
 # not in `data/supports.toml`), dropped at the same three unbalance phases:
 
 # %%

@@ -15,13 +15,14 @@
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
 from .validation import check_real
 
 __all__ = ["tolerance_ring_stiffness", "tolerance_ring_stiffness_eq42", "support_damping",
-           "ring_stiffness", "Support", "resolve_support", "static_sag_m", "check_static_sag"]
+           "ring_stiffness", "Support", "resolve_support", "static_sag_m", "check_static_sag", "with_support"]
 
 
 def _ring_inputs(E_spring, width, thickness, pitch):
@@ -172,3 +173,43 @@ def check_static_sag(machine, name, air_gap_m) -> None:
             f"air_gap_m = {air_gap_m:g} m (Ks = {sup.stiffness_N_m:.4g} N/m, moving mass "
             f"{sup.moving_mass_kg:g} kg; accepted: (share of rotor weight + moving mass) g / Ks < air_gap_m; "
             f"is [{cfg.name}] moving_mass_kg in grams or stiffness_N_m in N/mm?)")
+
+
+def with_support(machine, name, *, damping_ratio, thickness_m=None, stiffness_N_m=None,
+                 ring="Design_1", moving_mass_kg=None):
+    """A copy of ``machine`` with one more support configuration ``name`` (for sweeps over
+    ring thickness or damping that ``data/supports.toml`` does not list).
+
+    Give ``thickness_m`` for a tolerance ring like Table 5's ``ring`` but of that thickness
+    (Ks by Eq. 21), or ``stiffness_N_m`` directly; ``damping_ratio`` sets Cs by Eq. 22 with the
+    ring's mass (or ``moving_mass_kg``).
+
+    >>> from rotordrop.params import load_machine
+    >>> from rotordrop.support import resolve_support
+    >>> m = with_support(load_machine(), "thin", thickness_m=0.37e-3, damping_ratio=0.05)
+    >>> s = resolve_support(m, "thin")
+    >>> round(s.stiffness_N_m / 1e6, 3), round(s.damping_N_s_m, 1)        # Eq. 21 (Table 6: 2.95)
+    (2.952, 160.3)
+    >>> with_support(load_machine(), "x", damping_ratio=0.01)
+    Traceback (most recent call last):
+    ...
+    ValueError: with_support(x): give exactly one of thickness_m or stiffness_N_m
+    """
+    from .params import SupportConfig      # params imports nothing from here; deferred for import speed
+    if (thickness_m is None) == (stiffness_N_m is None):
+        raise ValueError(f"with_support({name}): give exactly one of thickness_m or stiffness_N_m")
+    if ring not in machine.rings:
+        raise ValueError(f"with_support({name}): ring = {ring!r} is not one of {sorted(machine.rings)}")
+    base = machine.rings[ring]
+    rings = dict(machine.rings)
+    if thickness_m is not None:
+        ring_name = f"{name}_ring"
+        rings[ring_name] = dataclasses.replace(base, design=ring_name, thickness_m=thickness_m)
+        mass = {} if moving_mass_kg is None else {"moving_mass_kg": moving_mass_kg}
+        cfg = SupportConfig(name=name, kind="ring", ring=ring_name, damping_ratio=damping_ratio,
+                            source=f"custom: {ring} with t = {thickness_m * 1e3:.3g} mm", **mass)
+    else:
+        cfg = SupportConfig(name=name, kind="ring", stiffness_N_m=stiffness_N_m, damping_ratio=damping_ratio,
+                            moving_mass_kg=base.mass_kg if moving_mass_kg is None else moving_mass_kg,
+                            source=f"custom: Ks = {stiffness_N_m:.4g} N/m")
+    return dataclasses.replace(machine, supports={**machine.supports, name: cfg}, rings=rings)

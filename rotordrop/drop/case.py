@@ -264,7 +264,7 @@ def load_case(path, **overrides) -> DropCase:
     derived ``[bearing] inner_race_inertia_kg_m2`` (give it to seize the race: 1.0 kg m^2).
     ``[supports.NAME]`` tables add support configurations in the format of ``data/supports.toml``;
     one with ``ring`` and ``thickness_m`` is that Table 5 design at another thickness (Ks by
-    Eq. 21), stored as ring ``NAME_ring`` like ``rotordrop.sweep.with_support`` does.
+    Eq. 21), stored as ring ``NAME_ring`` like ``rotordrop.support.with_support`` does.
     """
     path = Path(path)
     raw = read_toml(path)

@@ -88,7 +88,7 @@ def preset_values(name: str, machine=None) -> dict:
 def case_from_values(values: dict, machine=None) -> "DropCase":
     """The ``DropCase`` of a set of values (missing ones take ``default_values``)."""
     from ..drop import DropCase
-    from ..sweep import with_support
+    from ..support import with_support
     m = machine or load_machine()
     check_keys("explorer", values, _KEYS, required=())
     v = {**default_values(m), **values}
