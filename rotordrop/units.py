@@ -5,17 +5,21 @@
 """
 import math
 
-__all__ = ["RAD_S_PER_RPM", "rpm_to_rad_s", "rad_s_to_rpm"]
+__all__ = ["RAD_S_PER_RPM", "RPM_PER_RAD_S", "rpm_to_rad_s", "rad_s_to_rpm"]
 
 #: one revolution per minute in rad/s: 2 pi / 60
 RAD_S_PER_RPM = 2.0 * math.pi / 60.0
+#: one rad/s in rpm: 60 / (2 pi)
+RPM_PER_RAD_S = 60.0 / (2.0 * math.pi)
 
 
 def rpm_to_rad_s(speed_rpm):
-    """Spin speed [rpm] -> angular speed [rad/s] (scalars or arrays)."""
-    return speed_rpm * RAD_S_PER_RPM
+    """Spin speed [rpm] -> angular speed [rad/s] (scalars or arrays).
+
+    Evaluated as ``rpm * 2 pi / 60`` left to right, the rounding every result on record used."""
+    return speed_rpm * 2.0 * math.pi / 60.0
 
 
 def rad_s_to_rpm(omega_rad_s):
     """Angular speed [rad/s] -> spin speed [rpm] (scalars or arrays)."""
-    return omega_rad_s / RAD_S_PER_RPM
+    return omega_rad_s * RPM_PER_RAD_S

@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import plots
-from ..units import RAD_S_PER_RPM
+from ..units import RPM_PER_RAD_S
 from .readout import instant
 
 __all__ = ["explorer_figure", "PINNED_STYLE"]
@@ -106,9 +106,9 @@ def explorer_figure(case, result, fig=None, *, numbers=None, pinned=None, band=N
     axs[1, 0].legend(loc="upper right")
     plots.speeds(result, ax=axs[1, 1])
     if pinned is not None:
-        axs[1, 1].plot(pinned.t, pinned.rotor_speed_rad_s / RAD_S_PER_RPM, **PINNED_STYLE, label="pinned rotor")
+        axs[1, 1].plot(pinned.t, pinned.rotor_speed_rad_s * RPM_PER_RAD_S, **PINNED_STYLE, label="pinned rotor")
         for b in range(2):
-            axs[1, 1].plot(pinned.t, pinned.race_speed_rad_s[:, b] / RAD_S_PER_RPM, **PINNED_STYLE)
+            axs[1, 1].plot(pinned.t, pinned.race_speed_rad_s[:, b] * RPM_PER_RAD_S, **PINNED_STYLE)
         axs[1, 1].legend(loc="best", fontsize=8)
     axs[1, 1].set_title("spin speeds" + (" (dashed: pinned run)" if pinned is not None else ""))
     if t_s is not None:

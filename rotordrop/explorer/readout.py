@@ -11,7 +11,7 @@ from concurrent.futures import Executor
 
 import numpy as np
 
-from ..units import RAD_S_PER_RPM
+from ..units import RPM_PER_RAD_S
 
 __all__ = ["numbers", "readout_rows", "warnings", "instant", "band_cases", "run_band", "band_rows",
            "compare_rows", "AMB_WARN_FRACTION"]
@@ -37,7 +37,7 @@ def numbers(case, result) -> dict:
             "run_max_N": tuple(run_max),
             "regime": cls.label, "whirl_ratio": cls.whirl_speed_ratio,
             "rolling_s": rolling_time(result),
-            "speed_loss_rpm": loss.loss_rad_s / RAD_S_PER_RPM, "speed_loss_fraction": loss.fraction,
+            "speed_loss_rpm": loss.loss_rad_s * RPM_PER_RAD_S, "speed_loss_fraction": loss.fraction,
             "damage": tuple(d.damage for d in dmg),
             "amb_max_m": amb, "amb_gap_m": case.amb_air_gap_m, "t_end_s": float(result.t[-1])}
 
@@ -103,8 +103,8 @@ def instant(result, t_s: float, race_angles=None) -> dict:
     return {"index": k, "t_s": float(t[k]), "shaft_m": xy, "race_centre_m": race,
             "contact_point_m": race + unit * gap,
             "in_contact": result.contact_force_N[k] > 0, "force_N": result.contact_force_N[k],
-            "race_angle_rad": ang, "race_rpm": result.race_speed_rad_s[k] / RAD_S_PER_RPM,
-            "rotor_rpm": float(result.rotor_speed_rad_s[k] / RAD_S_PER_RPM)}
+            "race_angle_rad": ang, "race_rpm": result.race_speed_rad_s[k] * RPM_PER_RAD_S,
+            "rotor_rpm": float(result.rotor_speed_rad_s[k] * RPM_PER_RAD_S)}
 
 
 def band_cases(case, n: int = 6) -> list:
