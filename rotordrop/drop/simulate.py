@@ -205,7 +205,7 @@ def simulate_timed(case: DropCase, **kw) -> tuple:
     included (``result.stats["wall_s"]`` is the integrator alone). Book chapters report both.
 
     >>> r, wall = simulate_timed(DropCase(t_end_s=1e-3))
-    >>> r.t[-1], wall > 0
+    >>> float(r.t[-1]), wall > 0
     (0.001, True)
     """
     t0 = time.perf_counter()
