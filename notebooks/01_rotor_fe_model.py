@@ -32,20 +32,18 @@
 
 # %%
 import time
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
+from rotordrop import plots
+from rotordrop.book import figure_path
 from rotordrop.fe import (DEFAULT_CUTOFF_HZ, Rotor, amb_bearings, modal_convergence,
                           modal_reduction, n_modes_for_cutoff, planar_frequencies, shaft_element,
                           shear_coefficient)
 from rotordrop.params import load_machine
 
-ROOT = Path.cwd().parent
-FIG = ROOT / "figures"
-FIG.mkdir(exist_ok=True)
 machine = load_machine()
 rp = machine.rotor
 HZ = 1 / (2 * np.pi)
@@ -200,7 +198,7 @@ ax.set_ylabel("r [mm]")
 ax.set_title(f"Rotor model: {len(rotor.elements)} Timoshenko elements, {rotor.n_nodes} nodes, "
              f"{z[-1]:.2f} mm (to scale)")
 fig.tight_layout()
-fig.savefig(FIG / "fig01_rotor_geometry.png", dpi=150)
+fig.savefig(figure_path("fig01_rotor_geometry.png"), dpi=150)
 
 # %% [markdown]
 # ## Mass and $I_r$ against Table 2
@@ -267,7 +265,7 @@ ax.set_ylabel("x deflection (normalised)")
 ax.set_title("Free-free planar mode shapes of the paper rotor")
 ax.legend(ncol=3, fontsize=8)
 fig.tight_layout()
-fig.savefig(FIG / "fig01_free_free_modes.png", dpi=150)
+fig.savefig(figure_path("fig01_free_free_modes.png"), dpi=150)
 
 # %% [markdown]
 # Spinning, the free-free rotor keeps zero-frequency translation and backward rotation modes,
@@ -303,36 +301,19 @@ assert np.allclose(red.frequencies_rad_s, full.frequencies_rad_s, rtol=1e-4)
 print(f"Campbell: {len(speeds)} speeds in {t_campbell:.1f} s")
 
 fig, ax = plt.subplots(figsize=(8, 5))
-sp_hz = speeds * HZ
-for j in range(camp.frequencies_rad_s.shape[1]):
-    f = camp.frequencies_rad_s[:, j] * HZ
-    fw = camp.whirl[:, j] == "forward"
-    ax.scatter(sp_hz[fw], f[fw], s=6, c="tab:blue")
-    ax.scatter(sp_hz[~fw], f[~fw], s=6, c="tab:orange")
-ax.scatter([], [], c="tab:blue", label="forward whirl")
-ax.scatter([], [], c="tab:orange", label="backward whirl")
-ax.plot(sp_hz, sp_hz, "k--", lw=1, label="1× (synchronous)")
-ax.axvline(RUN_HZ, color="tab:red", lw=1.5, label="running speed 300 Hz")
-ax.set_xlabel("rotor speed [Hz]")
-ax.set_ylabel("damped natural frequency [Hz]")
+plots.campbell(camp, ax=ax, running_speed=RUN_HZ)
 ax.set_ylim(0, 1200)
-ax.set_xlim(0, sp_hz[-1])
 ax.set_title("Campbell diagram, rotor on the AMBs (k = 2 MN/m, c = 500 N s/m)")
 ax.legend(loc="upper left", fontsize=8)
 fig.tight_layout()
-fig.savefig(FIG / "fig01_campbell.png", dpi=150)
+fig.savefig(figure_path("fig01_campbell.png"), dpi=150)
 
 # %% [markdown]
 # Where does 300 Hz lie? The table lists the modes at the running speed and the 1× crossings
 # (critical speeds, found by linear interpolation along each sorted Campbell branch).
 
 # %%
-crit = []
-for j in range(camp.frequencies_rad_s.shape[1]):
-    d = camp.frequencies_rad_s[:, j] - speeds
-    for i in np.flatnonzero(np.sign(d[:-1]) != np.sign(d[1:])):
-        s = speeds[i] - d[i] * (speeds[i + 1] - speeds[i]) / (d[i + 1] - d[i])
-        crit.append((s * HZ, camp.whirl[i + 1, j]))
+crit = [(s * HZ, w) for s, w in camp.critical_speeds()]
 md = "| mode | whirl | f at 300 Hz [Hz] | damping ratio | f / 300 Hz |\n|---|---|---|---|---|\n"
 for j in range(8):
     f = full.frequencies_rad_s[j] * HZ
@@ -422,7 +403,7 @@ axs[0].legend(fontsize=7)
 axs[1].legend(fontsize=7)
 fig.suptitle("Modal-reduction convergence against the full 292-DOF model")
 fig.tight_layout()
-fig.savefig(FIG / "fig01_modal_convergence.png", dpi=150)
+fig.savefig(figure_path("fig01_modal_convergence.png"), dpi=150)
 
 i_rule = int(np.flatnonzero(ns == n_rule)[0])
 md = "| support | residual vectors | freq. error at rule n | receptance error at rule n |\n|---|---|---|---|\n"

@@ -47,18 +47,16 @@
 
 # %%
 import math
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
 from rotordrop import contact
+from rotordrop.book import figure_path
 from rotordrop.params import load_machine
+from rotordrop.units import rpm_to_rad_s
 
-ROOT = Path.cwd().parent
-FIG = ROOT / "figures"
-FIG.mkdir(exist_ok=True)
 
 m = load_machine()
 cp, Rs, Ri = m.contact, m.rotor.shaft_radius_at_tdb_m, m.bearing.inner_race_radius_m
@@ -106,7 +104,7 @@ ax2.plot(delta * 1e6, k_eq5 / 1e9)
 ax2.set(xlabel=r"penetration $\delta_r$ [µm]", ylabel=r"$dF_n/d\delta_r$ [GN/m]",
         title="Eq. 5 tangent stiffness (exact derivative)")
 fig.tight_layout()
-fig.savefig(FIG / "fig02_contact_force.png", dpi=120)
+fig.savefig(figure_path("fig02_contact_force.png"), dpi=120)
 
 rows = []
 for d in (1e-6, 5e-6, 10e-6, 20e-6):
@@ -166,7 +164,7 @@ assert ratio_1um < 0.5 and 0.75 <= ratio_10um < 1.0
 
 # %%
 muk, mus, vreg = cp.mu_kinetic, cp.mu_static, cp.slip_velocity_reg_m_s
-v_surface = m.operation.speed_rpm * 2 * math.pi / 60 * Rs
+v_surface = rpm_to_rad_s(m.operation.speed_rpm) * Rs
 v = np.linspace(-6 * vreg, 6 * vreg, 1201)
 
 fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4))
@@ -185,7 +183,7 @@ ax2.axvline(v_surface, color="C0", ls="--", lw=1)
 ax2.text(v_surface, 0.03, "shaft surface speed  \nat 18000 rpm,  \nrace at rest  ", fontsize=8, color="C0", ha="right")
 ax2.set(xlabel=r"$v_{slip}$ [m/s]", ylabel=r"$\mu$", title="over the whole drop: kinetic almost everywhere")
 fig.tight_layout()
-fig.savefig(FIG / "fig02_friction_law.png", dpi=120)
+fig.savefig(figure_path("fig02_friction_law.png"), dpi=120)
 print(f"shaft surface speed at {m.operation.speed_rpm:g} rpm: {v_surface:.2f} m/s; "
       f"v_reg = {vreg:g} m/s is {100 * vreg / v_surface:.2f} % of it")
 
@@ -205,7 +203,7 @@ assert np.max(np.abs(contact.friction_curve(vw, muk, mus, vreg))) <= mus
 # tangential part opposes the slip — with the paper's Eqs. 2–3 written with the signed values.
 
 # %%
-omega = m.operation.speed_rpm * 2 * math.pi / 60
+omega = rpm_to_rad_s(m.operation.speed_rpm)
 lines = []
 for psi_deg in range(0, 360, 45):
     psi = math.radians(psi_deg)
