@@ -200,13 +200,27 @@ def local_executor(workers=None) -> ProcessPoolExecutor:
                                initializer=_watch_parent, initargs=(os.getpid(),))
 
 
+#: seconds a terminated worker gets to exit before it is killed
+TERMINATE_JOIN_S = 5.0
+
+
 def _terminate(executor):
-    """Stop a local pool now: kill its workers (a running drop is not waited for), then shut down."""
-    procs = getattr(executor, "_processes", None) or {}
-    for proc in list(procs.values()):      # private, but the only handle on the worker processes
+    """Stop a local pool now: kill its workers (a running drop is not waited for), then reap them.
+
+    ``shutdown(wait=True)`` after killing workers can block for ever in the executor's management
+    thread (seen once in a full test run: the workers dead and unreaped, the sweep waiting), so the
+    pool is shut down without waiting and each worker is joined here, with a bound.
+    """
+    procs = list((getattr(executor, "_processes", None) or {}).values())   # private, the only handle
+    for proc in procs:
         if proc.is_alive():
             proc.terminate()
-    executor.shutdown(wait=True, cancel_futures=True)
+    executor.shutdown(wait=False, cancel_futures=True)
+    for proc in procs:
+        proc.join(timeout=TERMINATE_JOIN_S)
+        if proc.is_alive():
+            proc.kill()
+            proc.join(timeout=TERMINATE_JOIN_S)
 
 
 def warm_up() -> float:
