@@ -52,7 +52,7 @@ from .validation import check_real
 
 __all__ = ["curvature_sum", "curvature_difference", "delta_star", "delta_star_hamrock_brewe", "ellipticity", "raceway_stiffness",
            "combined_stiffness", "ball_set_stiffness_constant", "raceway_constants", "cage_speed",
-           "ball_set_force", "ball_set_force_stiffness", "ball_loads", "static_deflection",
+           "ball_set_force", "ball_set_force_stiffness", "ball_loads", "ball_deflections", "static_deflection",
            "linearised_radial_stiffness", "max_contact_pressure", "static_limit_ball_load",
            "SYMMETRIC_CAGE_ANGLE"]
 
@@ -371,9 +371,31 @@ def ball_loads(dx, dy, cage_angle, n_balls, k_rb, clearance):
     ((27,), 7.6, 0.0)
     """
     check_int_balls(n_balls)
-    th = cage_angle + 2.0 * np.pi * np.arange(n_balls) / n_balls
-    d = dx * np.cos(th) + dy * np.sin(th) - 0.5 * clearance
+    th, d = ball_deflections(dx, dy, cage_angle, n_balls, clearance)
     return th, k_rb * np.where(d > 0.0, d, 0.0) ** 1.5
+
+
+def ball_deflections(dx, dy, cage_angle, n_balls, clearance):
+    """The ball-set geometry of Eq. 14 as numpy arrays: ball angles and deflections.
+
+    Ball ``j`` sits at ``theta_j = cage_angle + 2 pi j / Z``; an inner-race offset ``(dx, dy)``
+    squeezes it by ``delta_j = dx cos theta_j + dy sin theta_j - clearance / 2`` (negative: no
+    contact). ``dx``, ``dy`` and ``cage_angle`` broadcast; the balls are the last axis. The
+    compiled :func:`ball_set_force_stiffness` walks the same geometry ball by ball, and
+    ``drop.energy`` integrates the ball-set strain over it.
+
+    Returns
+    -------
+    theta : ndarray, shape (..., n_balls)
+    delta : ndarray, shape (..., n_balls)
+
+    >>> th, d = ball_deflections(np.array([0.0, 0.0]), np.array([-1e-6, -2e-6]), -math.pi / 2, 4, 0.0)
+    >>> d.shape, [round(float(v) * 1e6, 6) for v in d[:, 0]]
+    ((2, 4), [1.0, 2.0])
+    """
+    th = np.asarray(cage_angle, dtype=float)[..., None] + 2.0 * np.pi * np.arange(n_balls) / n_balls
+    d = np.asarray(dx)[..., None] * np.cos(th) + np.asarray(dy)[..., None] * np.sin(th) - 0.5 * clearance
+    return th, d
 
 
 def check_int_balls(n_balls):

@@ -9,6 +9,7 @@ import math
 
 import numpy as np
 
+from ..bearing import ball_deflections
 from .layout import A_DX, A_DY, A_FT, A_PEN, AUX_PER_BEARING, offsets
 
 
@@ -25,11 +26,12 @@ def contact_potential_energy(delta, E, length, radial_gap):
 
 
 def ball_set_potential_energy(dx, dy, cage, n_balls, k_rb, clearance):
-    """Sum over balls of 0.4 k_rb delta_j^2.5 (the integral of Eq. 14)."""
-    j = np.arange(n_balls)
-    th = np.asarray(cage)[..., None] + 2.0 * np.pi * j / n_balls
-    dj = np.asarray(dx)[..., None] * np.cos(th) + np.asarray(dy)[..., None] * np.sin(th) - 0.5 * clearance
-    dj = np.maximum(dj, 0.0)
+    """Sum over balls of 0.4 k_rb delta_j^2.5 (the integral of Eq. 14).
+
+    The ball deflections ``delta_j`` come from :func:`rotordrop.bearing.ball_deflections`, the
+    one definition of the ball-set geometry.
+    """
+    dj = np.maximum(ball_deflections(dx, dy, cage, n_balls, clearance)[1], 0.0)
     return 0.4 * k_rb * np.sum(dj ** 2.5, axis=-1)
 
 
