@@ -45,9 +45,7 @@ Grid files (``python -m rotordrop sweep GRID.toml``)::
 """
 from __future__ import annotations
 
-import csv
 import dataclasses
-import itertools
 import json
 import os
 import sys
@@ -61,92 +59,15 @@ from pathlib import Path
 
 from .cache import (_KEY, StoreError, case_key, engine_fingerprint, file_digest, load_verified, read_row,
                     result_path, result_row, simulate_pinned, verify_result, write_bytes_atomic, write_row)
-from .drop import DropCase, load_case
-from .params import read_toml
+from .drop import DropCase
 from .support import with_support  # noqa: F401  (kept importable from here)
-from .validation import check_int, check_keys
+from .sweep_grid import CASE_FIELDS, grid, load_grid  # noqa: F401  (the grid half; importable from here)
+from .sweep_report import (_TABLE_PEAKS, format_table, load_summary, varied_fields,  # noqa: F401
+                           write_csv)  # the reporting half; importable from here
+from .validation import check_int
 
 __all__ = ["grid", "load_grid", "run_sweep", "SweepReport", "load_summary", "write_csv",
            "default_workers", "diagnostic_columns", "local_executor", "warm_up", "varied_fields", "connect", "format_table", "with_support"]
-
-CASE_FIELDS = tuple(f.name for f in dataclasses.fields(DropCase) if f.name != "machine")
-
-
-def grid(base=None, /, **axes) -> list:
-    """Every combination of ``axes`` (DropCase field -> list of values) applied to ``base``.
-
-    ``base`` is a ``DropCase`` or a dict of its fields (default: the paper's drop). The last axis
-    varies fastest. A name joining fields with commas is one joint axis whose values are lists,
-    e.g. friction with its static value: ``{"mu_kinetic,mu_static": [[0.1, 0.15], [0.2, 0.3]]}``.
-
-    >>> len(grid(DropCase(t_end_s=0.01), speed_rpm=[9000, 18000], support=["rigid", "Cs1", "Cs2"]))
-    6
-    >>> grid(None, colour=["red"])
-    Traceback (most recent call last):
-    ...
-    ValueError: grid: unknown key(s) ['colour']; accepted: [...]
-    """
-    if base is None or isinstance(base, dict):
-        base = DropCase(**(base or {}))
-    lists = {}
-    for name, values in axes.items():
-        fields = tuple(f.strip() for f in name.split(","))
-        check_keys("grid", fields, CASE_FIELDS, required=())
-        if isinstance(values, (str, bytes, dict)) or not hasattr(values, "__iter__"):
-            raise ValueError(f"grid.{name} = {values!r} must be a non-empty list of values")
-        values = list(values)
-        if not values:
-            raise ValueError(f"grid.{name} = [] must be a non-empty list of values")
-        if len(fields) > 1:                      # a joint axis: each value sets several fields
-            for v in values:
-                if isinstance(v, (str, bytes)) or not hasattr(v, "__len__") or len(v) != len(fields):
-                    raise ValueError(f"grid.{name}: value {v!r} must be a list of {len(fields)} values")
-            values = [dict(zip(fields, v)) for v in values]
-        else:
-            values = [{fields[0]: v} for v in values]
-        lists[name] = values
-    return [base.replace(**{k: v for d in point for k, v in d.items()})
-            for point in itertools.product(*lists.values())]
-
-
-def load_grid(path) -> tuple:
-    """Read a grid file (format in the module docstring) -> ``(cases, description)``.
-
-    Every case is built and validated here, so a bad value is reported before anything runs.
-    """
-    path = Path(path)
-    raw = read_toml(path)
-    try:
-        check_keys(str(path), raw, {"sweep", "base", "grid", "cases"}, required=())
-        head = raw.get("sweep", {})
-        check_keys("[sweep]", head, {"description", "case"}, required=())
-        base_fields = dict(raw.get("base", {}))
-        check_keys("[base]", base_fields, CASE_FIELDS, required=())
-        axes = raw.get("grid", {})
-        both = sorted({f.strip() for n in axes for f in n.split(",")} & set(base_fields))
-        if both:
-            raise ValueError(f"{both} given in both [base] and [grid]")
-        for name, values in axes.items():
-            check_keys("[grid]", [f.strip() for f in name.split(",")], CASE_FIELDS, required=())
-            if not isinstance(values, list) or not values:
-                raise ValueError(f"[grid].{name} = {values!r} must be a non-empty list")
-        extra = raw.get("cases", [])
-        if not isinstance(extra, list):
-            raise ValueError("cases must be an array of tables [[cases]]")
-        for i, table in enumerate(extra):
-            check_keys(f"[[cases]] #{i + 1}", table, CASE_FIELDS, required=())
-        if "case" in head:
-            base = load_case(path.parent / head["case"], **base_fields)
-        else:
-            base = DropCase(**base_fields)
-        cases = grid(base, **axes) if axes else ([] if extra else [base])
-        cases += [base.replace(**table) for table in extra]
-    except ValueError as exc:
-        raise ValueError(f"{path}: {exc}") from None
-    except TypeError as exc:
-        raise ValueError(f"{path}: {exc}") from None
-    return cases, str(head.get("description", ""))
-
 
 def default_workers() -> int:
     """Cores this process may use."""
@@ -456,47 +377,6 @@ def run_sweep(cases, out_dir, executor: Executor | None = None, workers: int | N
                        wall_s=time.perf_counter() - t0, discarded=discarded, keys=keys, cases=cases)
 
 
-def load_summary(out_dir, cases=None) -> list:
-    """Rows stored in ``out_dir``: for ``cases`` (in their order, missing ones left out), else all.
-
-    All rows come in the order they were finished.
-    """
-    store = Path(out_dir)
-    if cases is not None:
-        rows = (read_row(store, case_key(c)) for c in cases)
-        return [r for r in rows if r is not None]
-    paths = sorted(store.glob("*.json"), key=lambda p: p.stat().st_mtime)
-    rows = []
-    for p in paths:
-        try:
-            row = json.loads(p.read_text(encoding="utf-8"))
-        except (OSError, UnicodeDecodeError, json.JSONDecodeError):
-            continue
-        if isinstance(row, dict) and row.get("key") == p.stem and row.get("status") is not None:
-            rows.append(row)
-    return rows
-
-
-def write_csv(rows, path) -> Path:
-    """Write rows (dicts) as CSV: columns are every key, in first-seen order; None -> empty."""
-    cols = list(dict.fromkeys(k for r in rows for k in r))
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    with open(tmp, "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=cols, restval="")
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: ("" if v is None else v) for k, v in r.items()})
-    os.replace(tmp, path)
-    return path
-
-
-def varied_fields(rows) -> list:
-    """Case fields whose value differs between rows (the sweep's axes)."""
-    return [f for f in CASE_FIELDS if len({json.dumps(r.get(f)) for r in rows}) > 1]
-
-
 class connect:
     """Context manager for the CLI: ``None`` -> ``None`` (a local process pool), ``"local"`` -> a
     dask ``LocalCluster`` of ``workers`` processes, else the dask scheduler at that address.
@@ -533,23 +413,3 @@ class connect:
         for obj in self._close:
             obj.close()
         return False
-
-
-_TABLE_PEAKS = ("peak_Fc_TDB1_N", "peak_Fc_TDB2_N", "max_y_TDB1_m", "max_y_TDB2_m", "wall_s")
-
-
-def format_table(rows) -> str:
-    """A plain-text table of the rows: the varied fields, status and the main peaks."""
-    cols = varied_fields(rows) + ["status"] + list(_TABLE_PEAKS)
-
-    def cell(r, c):
-        v = r.get(c)
-        if v is None:
-            return "-"
-        return f"{v:.4g}" if isinstance(v, float) else str(v)
-    body = [[cell(r, c) for c in cols] for r in rows]
-    width = [max(len(c), *(len(b[i]) for b in body)) if body else len(c) for i, c in enumerate(cols)]
-    lines = ["  ".join(c.ljust(w) for c, w in zip(cols, width))]
-    lines += ["  ".join(x.ljust(w) for x, w in zip(b, width)) for b in body]
-    lines += [f"  {r['key']}: {r['error']}" for r in rows if r.get("error")]
-    return "\n".join(lines)
