@@ -29,13 +29,13 @@ import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
-from rotordrop import bearing, contact, load_paper_results, plots
+from rotordrop import contact, load_paper_results, plots
 from rotordrop.book import figure_path, markdown_table
 from rotordrop.drop import DropCase, classify, simulate, simulate_timed
-from rotordrop.drop.diagnostics import first_impact, impact_peak
+from rotordrop.drop.diagnostics import first_impact, impact_peak, rolling_time, whirl_history
+from rotordrop.drop.estimates import force_requirement, impact_force_estimate, method_scales, series_spring
 from rotordrop.drop.lagged import simulate_lagged
-from rotordrop.drop.energy import ball_set_potential_energy, contact_potential_energy
-from rotordrop.fe import Rotor, n_modes_for_cutoff, planar_frequencies
+from rotordrop.fe import Rotor, n_modes_for_cutoff
 from rotordrop.life import dynamic_load_rating
 from rotordrop.params import GRAVITY_M_S2, load_machine
 from rotordrop.units import rad_s_to_rpm, rpm_to_rad_s
@@ -51,7 +51,6 @@ R_i = R_s + gap
 omega0 = rpm_to_rad_s(m.operation.speed_rpm)
 J_p = rotor.polar_inertia_kg_m2
 J_i = b.inner_race_inertia_kg_m2
-k_rb = bearing.ball_set_stiffness_constant(b)
 n_default = DropCase(t_end_s=0.1).n_modes or n_modes_for_cutoff(rotor)
 
 # the first simulate() in a process loads the compiled kernel from numba's cache: not timed below
@@ -138,22 +137,10 @@ simulate(DropCase(t_end_s=1e-3))
 # The numbers in the next cell size each choice for this machine.
 
 # %%
-ff = planar_frequencies(rotor) / (2 * np.pi)
-W_b = rotor.static_reactions(m.rotor.tdb_nodes)         # static load of each TDB (beam statics)
-m_b = W_b / GRAVITY_M_S2                                 # and its mass share
-contact_args = (m.contact.E_Pa, m.contact.contact_length_m, gap)
 # series stiffness contact + ball set at the static load and at ~2 kN (the peaks found below)
-k_series = {}
-for F in (W_b[0], 2000.0):
-    kc = contact.normal_force_derivative(contact.penetration_for_force(F, *contact_args), *contact_args)
-    kb = bearing.linearised_radial_stiffness(b, F)
-    k_series[F] = (kc, kb, 1 / (1 / kc + 1 / kb))
-# the race sits between two springs to (much heavier) shaft and outer race: they act in parallel on it
-f_race = {F: math.sqrt((k[0] + k[1]) / b.inner_race_mass_kg) / (2 * math.pi) for F, k in k_series.items()}
-f_bounce = math.sqrt(k_series[W_b[0]][2] / m_b[0]) / (2 * math.pi)
-v_surf = omega0 * R_s
-lam = {v: R_i ** 2 * m.contact.mu_static * W_b[0] / (J_i * v) for v in (0.2, 0.05, 0.01, 0.003)}
-h_stable = 1.0 / (2 * np.pi * ff[n_default - 1])       # DOPRI5 step cap for the stiffest kept mode
+sc = method_scales(m, n_default, rotor)
+ff, W_b, m_b, k_series, f_race = sc["free_free_hz"], sc["static_load_N"], sc["mass_share_kg"], sc["k_series"], sc["race_ring_hz"]
+f_bounce, v_surf, lam, h_stable = sc["bounce_hz"], sc["surface_speed_m_s"], sc["stick_rate_1_s"], sc["stable_step_s"]
 display(Markdown(f"""
 | choice | why | size for this machine |
 |---|---|---|
@@ -178,12 +165,9 @@ keys = [("contact", "mu_kinetic"), ("contact", "mu_static"), ("contact", "contac
         ("contact", "slip_velocity_reg_m_s"), ("operation", "eccentricity_m"), ("rotor", "modal_damping_ratio"),
         ("rotor", "sections_m"), ("bearing", "radial_clearance_m"), ("bearing", "pitch_diameter_m"),
         ("bearing", "inner_race_mass_kg"), ("bearing", "inner_race_inertia_kg_m2")]
-rows = []
-for sec, key in keys:
-    val = getattr(getattr(m, sec), key)
-    val = "stepped geometry" if key == "sections_m" else f"{val:g}"
-    rows.append(f"| `[{sec}] {key}` | {val} | {m.sources[sec][key]} |")
-display(Markdown("| key | value | source |\n|---|---|---|\n" + "\n".join(rows)))
+display(Markdown(markdown_table(["key", "value", "source"], [
+    (f"`[{sec}] {key}`", "stepped geometry" if key == "sections_m" else f"{getattr(getattr(m, sec), key):g}",
+     m.sources[sec][key]) for sec, key in keys])))
 
 # %% [markdown]
 # ## 2 · The reference drop
@@ -209,54 +193,23 @@ assert abs(t_touch - (v_e + math.sqrt(v_e ** 2 + 2 * GRAVITY_M_S2 * gap)) / GRAV
 assert st["steps"] / ref.t[-1] < 1e5                           # far fewer than the ~3e5/s of explicit contact steps
 
 # %%
-fig, axs = plt.subplots(2, 2, figsize=(12, 6.5), gridspec_kw={"width_ratios": [2, 1]})
-for k in range(2):
-    for j, (t_hi, ax) in enumerate(((1.0, axs[k, 0]), (0.06, axs[k, 1]))):
-        for c, axis in enumerate("xy"):
-            plots.history(ref, "displacement_m", k, ax=ax, component=c, t_max_s=t_hi, scale=1e3, label=axis)
-        ax.axhline(-gap * 1e3, color="k", ls="--", lw=0.7, label="air gap")
-        ax.axhline(-paper[f"max_y_TDB{k + 1}"]["value"] * 1e3, color="C3", ls=":", lw=1.0,
-                   label=f"paper max |y| {paper[f'max_y_TDB{k + 1}']['value'] * 1e3:.3f} mm")
-        ax.set_ylabel("displacement [mm]")
-        ax.set_title(plots.TDB_LABEL[k] + ("" if j == 0 else " — first 60 ms"))
-        ax.set_ylim(-0.17, 0.12)
-    axs[k, 0].legend(loc="upper right", fontsize=8, ncol=4)
+fig = plots.drop_histories(ref, "displacement_m", gap_m=gap, paper_lines=[
+    (paper[f"max_y_TDB{k + 1}"]["value"], f"paper max |y| {paper[f'max_y_TDB{k + 1}']['value'] * 1e3:.3f} mm") for k in range(2)])
 fig.suptitle("Fig. 9 reproduced: shaft displacement at the touchdown bearings (18 000 rpm, rigid housing)")
 fig.tight_layout()
 fig.savefig(figure_path("fig06_fig9_displacement.png"), dpi=120)
 
 # %%
-fig, axs = plt.subplots(2, 2, figsize=(12, 6.5), gridspec_kw={"width_ratios": [2, 1]})
-for k in range(2):
-    for j, (t_hi, ax) in enumerate(((1.0, axs[k, 0]), (0.06, axs[k, 1]))):
-        plots.history(ref, "contact_force_N", k, ax=ax, t_max_s=t_hi, scale=1e-3, label="normal $F_n$")
-        plots.history(ref, "friction_force_N", k, ax=ax, t_max_s=t_hi, scale=1e-3, absolute=True,
-                      label="|friction $F_t$|")
-        ax.set_ylabel("contact force [kN]")
-        ax.set_title(plots.TDB_LABEL[k] + ("" if j == 0 else " — first 60 ms"))
-    axs[k, 0].axhline(W_b[k] / 1e3, color="k", ls="--", lw=0.7, label=f"static share {W_b[k]:.0f} N")
-    axs[k, 0].text(0.98, 0.6, f"our peak {pk[f'peak_Fc_TDB{k + 1}_N'] / 1e3:.2f} kN\n"
-                   f"paper: {paper[f'peak_Fc_TDB{k + 1}']['value'] / 1e3:.0f} kN (Fig. 10 text), "
-                   f"{paper[f'peak_Fc_TDB{k + 1}_nosupport_fig12']['value'] / 1e3:.2f} kN (Fig. 12 text)",
-                   transform=axs[k, 0].transAxes, ha="right", fontsize=9,
-                   bbox=dict(fc="w", ec="0.7"))
-    axs[k, 0].legend(loc="upper right", fontsize=8)
+fig = plots.drop_histories(ref, "contact_force_N", friction=True, static_N=W_b, notes=[
+    f"our peak {pk[f'peak_Fc_TDB{k + 1}_N'] / 1e3:.2f} kN\n"
+    f"paper: {paper[f'peak_Fc_TDB{k + 1}']['value'] / 1e3:.0f} kN (Fig. 10 text), "
+    f"{paper[f'peak_Fc_TDB{k + 1}_nosupport_fig12']['value'] / 1e3:.2f} kN (Fig. 12 text)" for k in range(2)])
 fig.suptitle("Fig. 10 reproduced: shaft / inner-race contact force (the paper's values are off this scale)")
 fig.tight_layout()
 fig.savefig(figure_path("fig06_fig10_contact_force.png"), dpi=120)
 
 # %%
-fig, axs = plt.subplots(1, 2, figsize=(11, 5.4))
-t_roll = 0.3
-for k in range(2):
-    ax = axs[k]
-    plots.orbit(ref, k, ax=ax, color="C0", label=f"t < {t_roll} s (bouncing, races spinning up)")
-    rolling_part = t >= t_roll
-    ax.plot(X[rolling_part, k, 0] * 1e3, X[rolling_part, k, 1] * 1e3, color="C1", lw=0.8, label=f"t ≥ {t_roll} s (rolling)")
-    ax.plot([0], [0], "k+", ms=10)
-    ax.set_xlim(-0.13, 0.13)
-    ax.set_ylim(-0.13, 0.13)
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=3, fontsize=8)
+fig = plots.orbits_split(ref, 0.3)
 fig.suptitle("Fig. 11 reproduced: shaft-centre orbits with the clearance circle")
 fig.tight_layout()
 fig.savefig(figure_path("fig06_fig11_orbits.png"), dpi=120)
@@ -272,38 +225,14 @@ fig.savefig(figure_path("fig06_fig11_orbits.png"), dpi=120)
 # deflection at the peak force.
 
 # %%
-fig, axs = plt.subplots(1, 3, figsize=(14, 4.2))
-ax = axs[0]
-ax.plot(t, rad_s_to_rpm(ref.rotor_speed_rad_s), "k", label="rotor $\\omega$")
-for k in range(2):
-    ax.plot(t, rad_s_to_rpm(ref.race_speed_rad_s[:, k] * R_i / R_s), label=f"inner race TDB{k + 1}, $\\omega_i R_i/R_s$")
-ax.set_xlabel("t [s]")
-ax.set_ylabel("speed [rpm]")
-ax.set_title("spin-up of the races (referred to the shaft surface)")
-ax.legend(fontsize=8)
-ax = axs[1]
-ax.plot(t, rad_s_to_rpm(omega0 - ref.rotor_speed_rad_s), "k")
-ax.set_xlabel("t [s]")
-ax.set_ylabel("rotor speed lost [rpm]")
-ax.set_title(f"rotor spin-down (from {m.operation.speed_rpm:.0f} rpm)")
-ax = axs[2]
-for k in range(2):
-    ax.plot(t, ref.slip_velocity_m_s[:, k], lw=0.7, label=f"TDB{k + 1}")
-ax.axhspan(-ref.meta["case"]["slip_velocity_reg_m_s"], ref.meta["case"]["slip_velocity_reg_m_s"],
-           color="0.85", label="stick band $\\pm v_{reg}$")
-ax.set_yscale("symlog", linthresh=1e-3)
-ax.set_xlabel("t [s]")
-ax.set_ylabel("slip velocity $v_s$ [m/s]")
-ax.set_title("shaft surface minus race surface")
-ax.legend(fontsize=8)
+fig = plots.spin_histories(ref, R_s, R_i)
 fig.tight_layout()
 fig.savefig(figure_path("fig06_speeds.png"), dpi=120)
 
-t_rolls = [float(t[np.argmax(np.abs(ref.slip_velocity_m_s[:, k]) < ref.meta["case"]["slip_velocity_reg_m_s"])])
-           for k in range(2)]
+t_rolls = rolling_time(ref)
 d_rate = np.gradient(ref.race_offset_m, t, axis=0)
 display(Markdown(
-    f"Races reach rolling speed (|v_s| < v_reg) at **{t_rolls[0]:.3f} s** (TDB1) and **{t_rolls[1]:.3f} s** "
+    f"Races roll (|v_s| < v_reg from then on) from **{t_rolls[0]:.3f} s** (TDB1) and **{t_rolls[1]:.3f} s** "
     f"(TDB2). The rotor loses only {rad_s_to_rpm(omega0 - ref.rotor_speed_rad_s[-1]):.1f} rpm: friction decelerates it only "
     f"while the races slip, and the paper's equations carry no drag that would keep slowing it. "
     f"Largest race-offset rate neglected in $v_s$: {np.abs(d_rate).max() * 1e3:.1f} mm/s, during impacts, while "
@@ -331,15 +260,6 @@ assert np.all(Fc[late].mean(axis=0) > W_b) and np.allclose(Fc[late].mean(axis=0)
 E = ref.energy
 E_rot_lost = 0.5 * J_p * (omega0 ** 2 - ref.rotor_speed_rad_s ** 2)
 E_races = 0.5 * J_i * np.sum(ref.race_speed_rad_s ** 2, axis=1)
-fig, axs = plt.subplots(1, 3, figsize=(16, 4.5))
-ax = axs[0]
-ax.plot(t, E_rot_lost, "k", label="rotor spin energy lost")
-ax.plot(t, E_races, label="spin energy of both races")
-ax.plot(t, E["dissipated_friction"], "--", label="dissipated by friction")
-ax.set_xlabel("t [s]")
-ax.set_ylabel("energy [J]")
-ax.set_title("spin: half goes into the races, half into heat")
-ax.legend()
 sources = {"gravity potential released": -E["gravity_potential"],
            "axial thrust work (rotor pushed onto the face)": E["work_thrust"],
            "unbalance work": E["work_unbalance"]}
@@ -348,15 +268,9 @@ sinks = {"kinetic (lateral + axial)": E["kinetic"],
          "dissipated by damping (modal + axial face)": E["dissipated_damping"],
          "friction on the quasi-static race's translation": E["friction_on_race_translation"],
          "budget residual (integration error)": E["total"] - E["total"][0]}
-for ax, curves, title in ((axs[1], sources, f"lateral and axial energy in: tens of mJ ($mgc$ = "
-                           f"{m.rotor.mass_kg * GRAVITY_M_S2 * gap * 1e3:.1f} mJ across the gap)"),
-                          (axs[2], sinks, "where it is: stored, dissipated, and the residual")):
-    for name, val in curves.items():
-        ax.plot(t, val * 1e3, lw=0.8, label=name)
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("energy [mJ]")
-    ax.set_title(title, fontsize=9)
-    ax.legend(fontsize=8, loc="best")
+fig = plots.energy_panels(t, {"rotor spin energy lost": E_rot_lost, "spin energy of both races": E_races,
+                              "dissipated by friction": E["dissipated_friction"]},
+                          sources, sinks, m.rotor.mass_kg * GRAVITY_M_S2 * gap * 1e3)
 fig.tight_layout()
 fig.savefig(figure_path("fig06_energy.png"), dpi=120)
 residual = np.max(np.abs(E["total"] - E["total"][0]))
@@ -399,16 +313,10 @@ m_paper = m.rotor.mass_kg                                   # Table 2: 32 kg
 v_imp = math.sqrt(2 * GRAVITY_M_S2 * gap)
 E_fall = 0.5 * m_b * v_imp ** 2
 F_u = m_paper * m.operation.eccentricity_m * omega0 ** 2
-F_tab = np.logspace(1, 7.5, 260)
-dc_tab = contact.penetration_for_force(F_tab, *contact_args)
-db_tab = -np.array([bearing.static_deflection(b, float(F))[1] for F in F_tab])
-V_tab = (contact_potential_energy(dc_tab, m.contact.E_Pa, m.contact.contact_length_m, gap)
-         + ball_set_potential_energy(np.zeros_like(db_tab), -db_tab, bearing.SYMMETRIC_CAGE_ANGLE, b.n_balls,
-                                     k_rb, b.radial_clearance_m))
-# energy left to store at force F: V(F) - m_b g (delta_c + d); increasing once F exceeds the weight share
-F_est = np.array([np.interp(E_fall[k], (V_tab - m_b[k] * GRAVITY_M_S2 * (dc_tab + db_tab))[F_tab > 2 * W_b[k]],
-                            F_tab[F_tab > 2 * W_b[k]]) for k in range(2)])
-F_est_no_gravity = np.interp(E_fall, V_tab, F_tab)
+spring = series_spring(m)                                   # contact and ball set in series, tabulated
+F_tab, V_tab = spring.force_N, spring.energy_J
+F_est = impact_force_estimate(m, rotor=rotor, spring=spring)
+F_est_no_gravity = impact_force_estimate(m, gravity_work=False, rotor=rotor, spring=spring)
 assert abs(F_u - 142.0) < 0.5 and abs(m_paper * GRAVITY_M_S2 - 314.0) < 0.5
 
 rig, w_rig = simulate_timed(DropCase(t_end_s=0.012, n_modes=2, mu_kinetic=0.0, mu_static=0.0, eccentricity_m=0.0))
@@ -467,38 +375,32 @@ paper_F = [("peak_Fc_TDB1", "Fig. 10 text, front"), ("peak_Fc_TDB2", "Fig. 10 te
            ("peak_Fc_TDB1_nosupport_fig12", "Fig. 12 text, TDB1"), ("peak_Fc_TDB2_nosupport_fig12", "Fig. 12 text, TDB2"),
            ("peak_Fc_conclusions_nosupport", "Conclusions")]
 C_dyn = dynamic_load_rating(b.n_balls, b.ball_diameter_m, b.pitch_diameter_m)
-rows = []
-need = {}
-for key, where in paper_F:
-    F = paper[key]["value"]
-    dc = contact.penetration_for_force(F, *contact_args)
-    db = -bearing.static_deflection(b, F)[1]
-    q = bearing.ball_loads(0.0, -db, bearing.SYMMETRIC_CAGE_ANGLE, b.n_balls, k_rb, b.radial_clearance_m)[1].max()
-    V = float(np.interp(F, F_tab, V_tab))
-    need[key] = V
-    rows.append(f"| {where} | {F:.4g} | {dc * 1e6:.1f} | {db * 1e6:.0f} | {(gap + dc + db) * 1e3:.3f} | "
-                f"{(gap + dc) * 1e3:.3f} | {q / 1e3:.3g} | {V:.3g} | {V / E_fall[0]:.3g} | {math.sqrt(2 * V / m_b[0]):.3g} |")
-display(Markdown(
-    "| paper value | F [N] | Eq. 5 penetration [µm] | ball-set deflection [µm] | shaft y, series [mm] | "
-    "shaft y, Eq. 5 alone [mm] | largest ball load [kN] | energy stored [J] | × the front impact energy | "
-    "impact speed needed [m/s] |\n|---|---|---|---|---|---|---|---|---|---|\n" + "\n".join(rows)))
+need = {key: force_requirement(m, paper[key]["value"], spring) for key, _ in paper_F}
+display(Markdown(markdown_table(
+    ["paper value", "F [N]", "Eq. 5 penetration [µm]", "ball-set deflection [µm]", "shaft y, series [mm]",
+     "shaft y, Eq. 5 alone [mm]", "largest ball load [kN]", "energy stored [J]", "× the front impact energy",
+     "impact speed needed [m/s]"],
+    [(where, f"{paper[key]['value']:.4g}", f"{q['penetration_m'] * 1e6:.1f}", f"{q['ball_deflection_m'] * 1e6:.0f}",
+      f"{(gap + q['penetration_m'] + q['ball_deflection_m']) * 1e3:.3f}", f"{(gap + q['penetration_m']) * 1e3:.3f}",
+      f"{q['largest_ball_load_N'] / 1e3:.3g}", f"{q['energy_J']:.3g}", f"{q['energy_J'] / E_fall[0]:.3g}",
+      f"{math.sqrt(2 * q['energy_J'] / m_b[0]):.3g}") for (key, where), q in zip(paper_F, need.values())])))
 rows = []
 for k in range(2):
     y_p = paper[f"max_y_TDB{k + 1}"]["value"]
-    F_ser = float(np.interp(y_p - gap, dc_tab + db_tab, F_tab))
+    F_ser = float(np.interp(y_p - gap, spring.compression_m, F_tab))
     F_eq5 = contact.normal_force(y_p - gap, m.contact.E_Pa, m.contact.contact_length_m, gap)
-    rows.append(f"| TDB{k + 1} | {y_p * 1e3:.3f} | {pk[f'max_y_TDB{k + 1}_m'] * 1e3:.4f} | {F_ser / 1e3:.2f} | "
-                f"{F_eq5 / 1e3:.1f} | {float(np.interp(F_ser, F_tab, V_tab)) / E_fall[k]:.3g} |")
-display(Markdown(
-    "| TDB | paper max y [mm] | ours [mm] | force for the paper's y, series [kN] | force for the paper's y, "
-    "Eq. 5 alone [kN] | energy for it / impact energy |\n|---|---|---|---|---|---|\n" + "\n".join(rows)))
+    rows.append((f"TDB{k + 1}", f"{y_p * 1e3:.3f}", f"{pk[f'max_y_TDB{k + 1}_m'] * 1e3:.4f}", f"{F_ser / 1e3:.2f}",
+                 f"{F_eq5 / 1e3:.1f}", f"{float(np.interp(F_ser, F_tab, V_tab)) / E_fall[k]:.3g}"))
+display(Markdown(markdown_table(
+    ["TDB", "paper max y [mm]", "ours [mm]", "force for the paper's y, series [kN]",
+     "force for the paper's y, Eq. 5 alone [kN]", "energy for it / impact energy"], rows)))
 display(Markdown(
     f"Spin energy of the rotor $\\tfrac12 J_p\\Omega_0^2$ = {0.5 * J_p * omega0 ** 2 / 1e3:.1f} kJ "
     f"(with Table 2's $I_r$ = 0.795 kg m² read as polar: {0.5 * 0.795 * omega0 ** 2 / 1e6:.2f} MJ); "
     f"ISO 281 dynamic load rating of the bearing C = {C_dyn / 1e3:.1f} kN."))
-assert need["peak_Fc_TDB1_nosupport_fig12"] > 20 * E_fall[0]
-assert need["peak_Fc_TDB1"] > 500 * E_fall[0]
-assert contact.penetration_for_force(paper["peak_Fc_conclusions_nosupport"]["value"], *contact_args) > 50 * gap
+assert need["peak_Fc_TDB1_nosupport_fig12"]["energy_J"] > 20 * E_fall[0]
+assert need["peak_Fc_TDB1"]["energy_J"] > 500 * E_fall[0]
+assert need["peak_Fc_conclusions_nosupport"]["penetration_m"] > 50 * gap
 
 # %% [markdown]
 # ### Paper versus ours, and why they differ
@@ -700,16 +602,8 @@ for v, (r, _) in vreg_runs.items():
 
 # %%
 fig, axs = plt.subplots(1, 3, figsize=(15, 4.2))
-ax = axs[0]
-tg = np.linspace(0, T_CONV, 5001)
-ytight = np.interp(tg, tight.t, tight.displacement_m[:, 0, 1])
-for rt in (1e-4, 1e-5, 1e-6):
-    r = tol_runs[rt][0]
-    dy = np.abs(np.interp(tg, r.t, r.displacement_m[:, 0, 1]) - ytight)
-    env = np.maximum.reduceat(dy, np.arange(0, len(tg), 50))
-    ax.semilogy(tg[::50], np.maximum(env, 1e-12), label=f"rtol {rt:.0e}")
+ax = plots.divergence_from(tight, {f"rtol {rt:.0e}": tol_runs[rt][0] for rt in (1e-4, 1e-5, 1e-6)}, T_CONV, ax=axs[0])
 ax.axvline(W_SHORT, color="k", ls=":", lw=0.8)
-ax.set_xlabel("t [s]")
 ax.set_ylabel("|y − y(rtol 1e-7)| at TDB1 [m]")
 ax.set_title("chaotic bouncing: runs part after ~0.04 s\n(floor ~1e-7 m: linear interpolation)")
 ax.legend(fontsize=8)
@@ -751,38 +645,10 @@ fig.savefig(figure_path("fig06_convergence.png"), dpi=120)
 #   surface speed (rolling without slip, §2).
 
 # %%
-x, y = X[:, :, 0], X[:, :, 1]
-vx, vy = np.gradient(x, t, axis=0), np.gradient(y, t, axis=0)
-i_c = int(np.argmax(Fc[:, 0] > 0))                # from first contact: before it, psi is the noise of a centred shaft
-tc = t[i_c:]
-psi = np.unwrap(np.arctan2(y[i_c:], x[i_c:]), axis=0)
-turns = (psi[-1] - psi[0]) / (2 * np.pi)
-h_norm = np.trapezoid((x * vy - y * vx)[i_c:], tc, axis=0) / (tc[-1] - tc[0]) / (gap ** 2 * omega0)
-spin_turns = np.trapezoid(ref.rotor_speed_rad_s, t) / (2 * np.pi)
-edges = np.arange(0, 1.0 + 1e-9, 0.01)
-dt = np.diff(t)
-frac = np.array([[np.sum(dt[(t[1:] > a) & (t[1:] <= a + 0.01) & (Fc[1:, k] > 0)]) / 0.01 for a in edges[:-1]]
-                 for k in range(2)])
-psi_late = np.degrees(np.arctan2(y[late], x[late]))
-# rolling phase: the journal rocks about the bottom of the race; its frequency from the x history
-tg = np.linspace(0.4, 1.0, 2 ** 14)
-xg = np.interp(tg, t, x[:, 0])
-spec = np.abs(np.fft.rfft(xg - xg.mean()))
-f_rock = np.fft.rfftfreq(tg.size, tg[1] - tg[0])[np.argmax(spec)]
-f_pend = math.sqrt(GRAVITY_M_S2 / gap) / (2 * math.pi)
-fig, axs = plt.subplots(1, 2, figsize=(13, 4.2))
-for k in range(2):
-    axs[0].plot(tc, np.degrees(psi[:, k]), lw=0.7, label=f"TDB{k + 1}")
-    axs[1].step(edges[:-1], frac[k], where="post", label=f"TDB{k + 1}")
-axs[0].axhline(-90, color="k", ls=":", lw=0.8)
-axs[0].set_xlabel("t [s]")
-axs[0].set_ylabel("whirl angle ψ, unwrapped from first contact [deg]")
-axs[0].set_title(f"ψ moves {turns[0]:+.2f} / {turns[1]:+.2f} turns while the rotor spins {spin_turns:.0f}")
-axs[0].legend()
-axs[1].set_xlabel("t [s]")
-axs[1].set_ylabel("fraction of time in contact (10 ms windows)")
-axs[1].set_title("bouncing, then permanent rolling contact")
-axs[1].legend()
+wh = whirl_history(ref, gap)
+turns, h_norm, frac, psi_late = wh["turns"], wh["h_norm"], wh["contact_fraction"], wh["psi_settled_deg"]
+f_rock, f_pend, spin_turns = wh["rocking_hz"], wh["pendulum_hz"], wh["spin_turns"]
+fig = plots.whirl_angle_and_contact(wh)
 fig.tight_layout()
 fig.savefig(figure_path("fig06_whirl.png"), dpi=120)
 display(Markdown(
@@ -897,7 +763,7 @@ display(Markdown("| quantity | ours | paper |\n|---|---|---|\n" + "\n".join(f"| 
 for k in range(2):
     y_max = pk[f"max_y_TDB{k + 1}_m"]
     assert gap < y_max < gap + 15e-6                     # gap + penetration + ball-set deflection
-    assert y_max < gap + np.interp(2.5e3, F_tab, dc_tab + db_tab)                       # consistent with the peak forces through the series spring
+    assert y_max < gap + np.interp(2.5e3, F_tab, spring.compression_m)                       # consistent with the peak forces through the series spring
     assert 1.2e3 < pk[f"peak_Fc_TDB{k + 1}_N"] < 3.0e3
 assert ref.rotor_speed_rad_s[-1] < omega0 and ref.rotor_speed_rad_s[-1] > 0.99 * omega0
 total_wall = wall_ref + w_rig + w_flx + w_ph + sum(w for _, w in tol_runs.values()) + \

@@ -214,3 +214,167 @@ def force_ranges(cells, grid, prefix="run_max", ax=None, supports=None, lines=(1
     ax.set_ylabel(f"{prefix.replace('_', ' ')} force [kN]")
     ax.set_title(grid, fontsize=9)
     return ax
+
+
+# --------------------------------------------------------------------------- the figures of notebook 06
+
+def _tdb_title(k, zoom_s):
+    return TDB_LABEL[k] + ("" if zoom_s is None else f" — first {zoom_s * 1e3:.0f} ms")
+
+
+def drop_histories(result, field, fig=None, zoom_s=0.06, t_end_s=None, friction=False, gap_m=None,
+                   paper_lines=(), static_N=None, notes=()):
+    """Fig. 9 / Fig. 10 layout: one row per TDB, the whole run (left) and the first ``zoom_s`` (right).
+
+    ``field`` is ``"displacement_m"`` (x and y in mm, with the air gap ``gap_m`` and the
+    ``paper_lines`` (value_m, label) per TDB as lines) or ``"contact_force_N"`` (kN; ``friction``
+    adds |F_t|, ``static_N`` per TDB a dashed line, ``notes`` per TDB a text box).
+    """
+    import matplotlib.pyplot as plt
+    fig = fig or plt.figure(figsize=(12, 6.5))
+    axs = fig.subplots(2, 2, gridspec_kw={"width_ratios": [2, 1]})
+    t_end_s = float(result.t[-1]) if t_end_s is None else t_end_s
+    for k in range(2):
+        for j, (t_hi, ax) in enumerate(((t_end_s, axs[k, 0]), (zoom_s, axs[k, 1]))):
+            if field == "displacement_m":
+                for c, axis in enumerate("xy"):
+                    history(result, field, k, ax=ax, component=c, t_max_s=t_hi, scale=1e3, label=axis)
+                if gap_m is not None:
+                    ax.axhline(-gap_m * 1e3, color="k", ls="--", lw=0.7, label="air gap")
+                if paper_lines:
+                    value, label = paper_lines[k]
+                    ax.axhline(-value * 1e3, color="C3", ls=":", lw=1.0, label=label)
+                ax.set_ylabel("displacement [mm]")
+                ax.set_ylim(-0.17, 0.12)
+            else:
+                history(result, field, k, ax=ax, t_max_s=t_hi, scale=1e-3, label="normal $F_n$")
+                if friction:
+                    history(result, "friction_force_N", k, ax=ax, t_max_s=t_hi, scale=1e-3, absolute=True,
+                            label="|friction $F_t$|")
+                ax.set_ylabel("contact force [kN]")
+            ax.set_title(_tdb_title(k, None if j == 0 else zoom_s))
+        if static_N is not None:
+            axs[k, 0].axhline(static_N[k] / 1e3, color="k", ls="--", lw=0.7, label=f"static share {static_N[k]:.0f} N")
+        if notes:
+            axs[k, 0].text(0.98, 0.6, notes[k], transform=axs[k, 0].transAxes, ha="right", fontsize=9,
+                           bbox=dict(fc="w", ec="0.7"))
+        if field == "displacement_m":
+            axs[k, 0].legend(loc="upper right", fontsize=8, ncol=4)
+        else:
+            axs[k, 0].legend(loc="upper right", fontsize=8)
+    return fig
+
+
+def orbits_split(result, t_split_s, fig=None, lim_mm=0.13):
+    """Fig. 11 layout: the orbit at both TDBs, before ``t_split_s`` (bouncing) and after it (rolling)."""
+    import matplotlib.pyplot as plt
+    fig = fig or plt.figure(figsize=(11, 5.4))
+    axs = fig.subplots(1, 2)
+    t = np.asarray(result.t)
+    X = np.asarray(result.displacement_m)
+    for k in range(2):
+        ax = axs[k]
+        orbit(result, k, ax=ax, color="C0", label=f"t < {t_split_s} s (bouncing, races spinning up)")
+        late = t >= t_split_s
+        ax.plot(X[late, k, 0] * 1e3, X[late, k, 1] * 1e3, color="C1", lw=0.8, label=f"t ≥ {t_split_s} s (rolling)")
+        ax.plot([0], [0], "k+", ms=10)
+        ax.set_xlim(-lim_mm, lim_mm)
+        ax.set_ylim(-lim_mm, lim_mm)
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=3, fontsize=8)
+    return fig
+
+
+def spin_histories(result, shaft_radius_m, race_radius_m, fig=None):
+    """Three panels: race spin-up referred to the shaft surface, rotor speed lost, slip velocity
+    with the stick band (``result.meta["case"]["slip_velocity_reg_m_s"]``)."""
+    import matplotlib.pyplot as plt
+    fig = fig or plt.figure(figsize=(14, 4.2))
+    axs = fig.subplots(1, 3)
+    rpm = 60 / (2 * np.pi)
+    t = np.asarray(result.t)
+    w = np.asarray(result.rotor_speed_rad_s)
+    ax = axs[0]
+    ax.plot(t, w * rpm, "k", label="rotor $\\omega$")
+    for k in range(2):
+        ax.plot(t, result.race_speed_rad_s[:, k] * race_radius_m / shaft_radius_m * rpm,
+                label=f"inner race TDB{k + 1}, $\\omega_i R_i/R_s$")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("speed [rpm]")
+    ax.set_title("spin-up of the races (referred to the shaft surface)")
+    ax.legend(fontsize=8)
+    ax = axs[1]
+    ax.plot(t, (w[0] - w) * rpm, "k")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("rotor speed lost [rpm]")
+    ax.set_title(f"rotor spin-down (from {w[0] * rpm:.0f} rpm)")
+    ax = axs[2]
+    for k in range(2):
+        ax.plot(t, result.slip_velocity_m_s[:, k], lw=0.7, label=f"TDB{k + 1}")
+    v_reg = result.meta["case"]["slip_velocity_reg_m_s"]
+    ax.axhspan(-v_reg, v_reg, color="0.85", label="stick band $\\pm v_{reg}$")
+    ax.set_yscale("symlog", linthresh=1e-3)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("slip velocity $v_s$ [m/s]")
+    ax.set_title("shaft surface minus race surface")
+    ax.legend(fontsize=8)
+    return fig
+
+
+def energy_panels(t, spin, sources, sinks, fall_mJ, fig=None):
+    """Energy budget in three panels: ``spin`` {name: J} curves; ``sources`` and ``sinks``
+    {name: J} in mJ; ``fall_mJ`` (m g c) goes into the sources' title."""
+    import matplotlib.pyplot as plt
+    fig = fig or plt.figure(figsize=(16, 4.5))
+    axs = fig.subplots(1, 3)
+    for (name, val), style in zip(spin.items(), ("k", "-", "--")):
+        axs[0].plot(t, val, style, label=name)
+    axs[0].set_xlabel("t [s]")
+    axs[0].set_ylabel("energy [J]")
+    axs[0].set_title("spin: half goes into the races, half into heat")
+    axs[0].legend()
+    for ax, curves, title in ((axs[1], sources, f"lateral and axial energy in: tens of mJ ($mgc$ = "
+                               f"{fall_mJ:.1f} mJ across the gap)"),
+                              (axs[2], sinks, "where it is: stored, dissipated, and the residual")):
+        for name, val in curves.items():
+            ax.plot(t, val * 1e3, lw=0.8, label=name)
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel("energy [mJ]")
+        ax.set_title(title, fontsize=9)
+        ax.legend(fontsize=8, loc="best")
+    return fig
+
+
+def divergence_from(reference, runs, t_end_s, ax=None, bearing=0, every=50):
+    """Envelope (max over ``every`` samples) of ``|y - y_reference|`` at one TDB, semilog, for
+    ``runs`` {label: DropResult}, on a uniform grid of 5001 points up to ``t_end_s``."""
+    ax = _ax(ax)
+    tg = np.linspace(0, t_end_s, 5001)
+    y_ref = np.interp(tg, reference.t, reference.displacement_m[:, bearing, 1])
+    for label, r in runs.items():
+        dy = np.abs(np.interp(tg, r.t, r.displacement_m[:, bearing, 1]) - y_ref)
+        env = np.maximum.reduceat(dy, np.arange(0, len(tg), every))
+        ax.semilogy(tg[::every], np.maximum(env, 1e-12), label=label)
+    ax.set_xlabel("t [s]")
+    return ax
+
+
+def whirl_angle_and_contact(hist, fig=None):
+    """Two panels from ``drop.diagnostics.whirl_history``: the unwrapped orbit angle from first
+    contact, and the contact fraction per window."""
+    import matplotlib.pyplot as plt
+    fig = fig or plt.figure(figsize=(13, 4.2))
+    axs = fig.subplots(1, 2)
+    turns = hist["turns"]
+    for k in range(2):
+        axs[0].plot(hist["t_s"], np.degrees(hist["psi_rad"][:, k]), lw=0.7, label=f"TDB{k + 1}")
+        axs[1].step(hist["window_start_s"], hist["contact_fraction"][k], where="post", label=f"TDB{k + 1}")
+    axs[0].axhline(-90, color="k", ls=":", lw=0.8)
+    axs[0].set_xlabel("t [s]")
+    axs[0].set_ylabel("whirl angle ψ, unwrapped from first contact [deg]")
+    axs[0].set_title(f"ψ moves {turns[0]:+.2f} / {turns[1]:+.2f} turns while the rotor spins {hist['spin_turns']:.0f}")
+    axs[0].legend()
+    axs[1].set_xlabel("t [s]")
+    axs[1].set_ylabel(f"fraction of time in contact ({(hist['window_start_s'][1] - hist['window_start_s'][0]) * 1e3:.0f} ms windows)")
+    axs[1].set_title("bouncing, then permanent rolling contact")
+    axs[1].legend()
+    return fig

@@ -31,6 +31,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from ..params import GRAVITY_M_S2
 from .peaks import (IMPACT_WINDOW_S, _check_positive, _check_result, _check_tdb, impact_peak,
                     refined_peak)
 from .result import DropResult
@@ -39,7 +40,7 @@ __all__ = ["LABELS", "WHIRL_RATIO_MIN", "WHIRL_REVOLUTIONS_MIN", "WHIRL_CONTACT_
            "ROLLING_CONTACT_FRACTION_MIN", "ROLLING_SLIP_TOL_M_S", "Classification", "ContactEvent",
            "SpeedLoss", "classify", "whirl_indicators", "impact_peak", "contact_events",
            "first_impact", "rolling_time", "speed_loss", "summary_row", "synthetic_result",
-           "smoothed_impact_peak", "RING_SMOOTHING_S"]
+           "smoothed_impact_peak", "RING_SMOOTHING_S", "whirl_history"]
 
 LABELS = ("no_contact", "bouncing", "rolling", "forward_whirl", "backward_whirl")
 
@@ -475,6 +476,65 @@ def summary_row(result) -> dict:
     row.update(t_end_s=float(t[n - 1]), speed_loss_rad_s=loss.loss_rad_s,
                speed_loss_fraction=loss.fraction, stopped=None if stopped is None else str(stopped))
     return row
+
+
+def whirl_history(result, clearance_m: float, window_s: float = 0.01, settled_after_s: float = 0.5,
+                  rocking_from_s: float = 0.4) -> dict:
+    """Whole-run whirl indicators of a drop, from TDB1's first contact on (notebook 06, section 5).
+
+    Where :func:`whirl_indicators` looks at the last half of a run, this follows the orbit angle
+    ``psi = atan2(y, x)`` of the shaft centre (unwrapped) from the first contact at TDB1 to the
+    end, for both TDBs; the shaft velocity is ``np.gradient`` of the displacement.
+
+    Returns
+    -------
+    dict
+        ``t_s`` (n_c,) and ``psi_rad`` (n_c, 2): time and unwrapped orbit angle from first contact;
+        ``turns`` (2,): net turns of psi; ``spin_turns``: turns of the rotor over the run;
+        ``h_norm`` (2,): time-mean orbital angular momentum ``x y' - y x'`` over
+        ``clearance_m^2 omega_0`` (+1 for a synchronous forward whirl round the clearance);
+        ``window_start_s`` (n_w,) and ``contact_fraction`` (2, n_w): time fraction in contact per
+        window of ``window_s``; ``psi_settled_deg`` (n_s, 2): the orbit angle after
+        ``settled_after_s``; ``rocking_hz``: the strongest frequency of TDB1's x after
+        ``rocking_from_s``; ``pendulum_hz``: ``sqrt(g / c) / 2 pi``.
+
+    Examples
+    --------
+    A journal rocking at 50 Hz by 10 degrees about the bottom of a 0.1 mm clearance:
+
+    >>> t = np.linspace(0.0, 1.0, 20001)
+    >>> psi = np.radians(-90 + 10 * np.sin(2 * np.pi * 50 * t))
+    >>> h = whirl_history(synthetic_result(t, 1e-4 * np.column_stack([np.cos(psi), np.sin(psi)]),
+    ...                                    100.0, 1885.0), 1e-4)
+    >>> round(h["rocking_hz"]), bool(np.all(np.abs(h["turns"]) < 0.05)), h["contact_fraction"].shape
+    (50, True, (2, 100))
+    """
+    _check_result(result)
+    t = np.asarray(result.t, dtype=float)
+    X = np.asarray(result.displacement_m, dtype=float)
+    Fc = np.asarray(result.contact_force_N, dtype=float)
+    x, y = X[:, :, 0], X[:, :, 1]
+    vx, vy = np.gradient(x, t, axis=0), np.gradient(y, t, axis=0)
+    i_c = int(np.argmax(Fc[:, 0] > 0))   # from first contact: before it, psi is the noise of a centred shaft
+    tc = t[i_c:]
+    psi = np.unwrap(np.arctan2(y[i_c:], x[i_c:]), axis=0)
+    omega0 = float(np.asarray(result.rotor_speed_rad_s)[0])
+    h_norm = np.trapezoid((x * vy - y * vx)[i_c:], tc, axis=0) / (tc[-1] - tc[0]) / (clearance_m ** 2 * omega0)
+    edges = np.arange(0, t[-1] + 1e-9, window_s)
+    dt = np.diff(t)
+    frac = np.array([[np.sum(dt[(t[1:] > a) & (t[1:] <= a + window_s) & (Fc[1:, k] > 0)]) / window_s
+                      for a in edges[:-1]] for k in range(2)])
+    settled = t > settled_after_s
+    # rolling phase: the journal rocks about the bottom of the race; its frequency from the x history
+    tg = np.linspace(rocking_from_s, t[-1], 2 ** 14)
+    xg = np.interp(tg, t, x[:, 0])
+    spec = np.abs(np.fft.rfft(xg - xg.mean()))
+    return {"t_s": tc, "psi_rad": psi, "turns": (psi[-1] - psi[0]) / (2 * np.pi),
+            "spin_turns": float(np.trapezoid(result.rotor_speed_rad_s, t) / (2 * np.pi)),
+            "h_norm": h_norm, "window_start_s": edges[:-1], "contact_fraction": frac,
+            "psi_settled_deg": np.degrees(np.arctan2(y[settled], x[settled])),
+            "rocking_hz": float(np.fft.rfftfreq(tg.size, tg[1] - tg[0])[np.argmax(spec)]),
+            "pendulum_hz": math.sqrt(GRAVITY_M_S2 / clearance_m) / (2 * math.pi)}
 
 
 def synthetic_result(t, orbit_m, contact_force_N, rotor_speed_rad_s, **fields) -> DropResult:

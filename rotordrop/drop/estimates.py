@@ -1,0 +1,189 @@
+"""Estimates by hand for a drop: the scales that size the method, and the first-impact force.
+
+These are the back-of-the-envelope numbers notebook 06 sets beside the simulation: the static
+load and mass share of each touchdown bearing (TDB) from beam statics, the stiffness of the
+shaft/race contact (Eq. 5) and the ball set (Eqs. 14-20) in series, and the force at which
+that series spring has stored the energy of a fall across the air gap.
+
+>>> from rotordrop.params import load_machine
+>>> est = impact_force_estimate(load_machine())
+>>> [round(float(f), -1) for f in est]
+[2940.0, 2620.0]
+"""
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from .. import bearing, contact
+from ..fe import Rotor
+from ..fe.reduction import planar_frequencies
+from ..params import GRAVITY_M_S2
+from ..units import rpm_to_rad_s
+from .energy import ball_set_potential_energy, contact_potential_energy
+
+__all__ = ["SeriesSpring", "static_loads", "series_spring", "impact_force_estimate",
+           "force_requirement", "method_scales", "STICK_BANDS_M_S"]
+
+#: forces [N] of the tabulated series spring: 10 N to 30 MN, log-spaced (covers the paper's 1.8e7 N)
+SPRING_TABLE_N = np.logspace(1, 7.5, 260)
+
+#: stick-band widths [m/s] at which :func:`method_scales` sizes the friction law's stiffness
+STICK_BANDS_M_S = (0.2, 0.05, 0.01, 0.003)
+
+
+class SeriesSpring(NamedTuple):
+    """The shaft/race contact (Eq. 5) and the ball set (Eqs. 14-20) in series, tabulated.
+
+    All arrays have the shape of ``force_N``: the Eq. 5 penetration, the ball-set deflection
+    (downwards, positive) and the strain energy stored in both at that force.
+    """
+    force_N: np.ndarray
+    penetration_m: np.ndarray
+    ball_deflection_m: np.ndarray
+    energy_J: np.ndarray
+
+    @property
+    def compression_m(self) -> np.ndarray:
+        """Penetration plus ball-set deflection: how far the shaft goes past the gap [m]."""
+        return self.penetration_m + self.ball_deflection_m
+
+
+def static_loads(machine, rotor=None) -> tuple:
+    """Static load [N] and mass share [kg] of each TDB, from beam statics of the free-free rotor.
+
+    Returns
+    -------
+    load_N, mass_kg : ndarray, shape (2,)
+
+    >>> from rotordrop.params import load_machine
+    >>> W, m_b = static_loads(load_machine())
+    >>> [round(float(w)) for w in W], bool(abs(m_b.sum() * GRAVITY_M_S2 - W.sum()) < 1e-9)
+    ([171, 143], True)
+    """
+    rotor = Rotor.from_machine(machine) if rotor is None else rotor
+    load = rotor.static_reactions(machine.rotor.tdb_nodes)
+    return load, load / GRAVITY_M_S2
+
+
+def _contact_args(machine):
+    return machine.contact.E_Pa, machine.contact.contact_length_m, machine.operation.air_gap_m
+
+
+def series_spring(machine, force_N=None) -> SeriesSpring:
+    """Tabulate the series spring of one TDB (contact of Eq. 5, then the ball set, centred cage).
+
+    Parameters
+    ----------
+    force_N : array_like, optional
+        Forces [N], > 0; default ``SPRING_TABLE_N``.
+
+    >>> from rotordrop.params import load_machine
+    >>> s = series_spring(load_machine(), [1e3])
+    >>> round(float(s.penetration_m[0]) * 1e6, 2), round(float(s.ball_deflection_m[0]) * 1e6, 2)
+    (2.25, 5.99)
+    """
+    b = machine.bearing
+    F = SPRING_TABLE_N if force_N is None else np.asarray(force_N, dtype=float)
+    dc = contact.penetration_for_force(F, *_contact_args(machine))
+    db = -np.array([bearing.static_deflection(b, float(f))[1] for f in F])
+    V = (contact_potential_energy(dc, *_contact_args(machine))
+         + ball_set_potential_energy(np.zeros_like(db), -db, bearing.SYMMETRIC_CAGE_ANGLE, b.n_balls,
+                                     bearing.ball_set_stiffness_constant(b), b.radial_clearance_m))
+    return SeriesSpring(F, dc, db, V)
+
+
+def impact_force_estimate(machine, gravity_work: bool = True, rotor=None, spring=None) -> np.ndarray:
+    """Hand estimate of the first-impact force per TDB [N], shape (2,).
+
+    Each journal hits its race at the free-fall speed ``v = sqrt(2 g c)`` carrying its static
+    mass share ``m_b``; the force is where the series spring has stored ``m_b v^2 / 2`` plus,
+    with ``gravity_work``, the work ``m_b g (delta_c + d)`` gravity does during the compression:
+    ``V(F) - m_b g (delta_c(F) + d(F)) = m_b v^2 / 2``, read on the branch ``F > 2 m_b g`` where
+    the left side increases.
+
+    >>> from rotordrop.params import load_machine
+    >>> m = load_machine()
+    >>> bool(np.all(impact_force_estimate(m) > impact_force_estimate(m, gravity_work=False)))
+    True
+    """
+    W, m_b = static_loads(machine, rotor)
+    s = series_spring(machine) if spring is None else spring
+    E_fall = 0.5 * m_b * (2 * GRAVITY_M_S2 * machine.operation.air_gap_m)    # 1/2 m_b v^2, v^2 = 2 g c
+    if not gravity_work:
+        return np.interp(E_fall, s.energy_J, s.force_N)
+    out = np.zeros(2)
+    for k in range(2):
+        up = s.force_N > 2 * W[k]
+        left = s.energy_J - m_b[k] * GRAVITY_M_S2 * s.compression_m
+        out[k] = np.interp(E_fall[k], left[up], s.force_N[up])
+    return out
+
+
+def force_requirement(machine, force_N: float, spring=None) -> dict:
+    """What a contact force ``force_N`` [N] takes at one TDB of ``machine``.
+
+    Returns
+    -------
+    dict
+        ``penetration_m`` (Eq. 5), ``ball_deflection_m``, ``largest_ball_load_N`` (centred cage)
+        and ``energy_J`` stored in the series spring (interpolated on ``spring``).
+
+    >>> from rotordrop.params import load_machine
+    >>> r = force_requirement(load_machine(), 18.07e3)
+    >>> round(r["energy_J"], 2)
+    0.42
+    """
+    b = machine.bearing
+    s = series_spring(machine) if spring is None else spring
+    dc = float(contact.penetration_for_force(force_N, *_contact_args(machine)))
+    db = -bearing.static_deflection(b, force_N)[1]
+    q = bearing.ball_loads(0.0, -db, bearing.SYMMETRIC_CAGE_ANGLE, b.n_balls,
+                           bearing.ball_set_stiffness_constant(b), b.radial_clearance_m)[1].max()
+    return {"penetration_m": dc, "ball_deflection_m": db, "largest_ball_load_N": float(q),
+            "energy_J": float(np.interp(force_N, s.force_N, s.energy_J))}
+
+
+def method_scales(machine, n_modes: int, rotor=None, high_force_N: float = 2000.0) -> dict:
+    """The numbers that size the drop engine's method choices for ``machine``.
+
+    Returns
+    -------
+    dict
+        ``free_free_hz`` (planar free-free frequencies), ``static_load_N`` / ``mass_share_kg``
+        (per TDB), ``k_series`` {force: (contact, ball set, series) stiffness [N/m]} at TDB1's
+        static load and at ``high_force_N``; ``race_ring_hz`` {force: the massive inner race's
+        ring frequency between its two springs in parallel}; ``bounce_hz`` (TDB1's mass share on
+        the series spring at its static load); ``surface_speed_m_s`` (shaft at 18 000 rpm);
+        ``stick_rate_1_s`` {v_reg: R_i^2 mu_s F_n / (J_i v_reg)} and ``stable_step_s``
+        (1 / the stiffest kept mode, the explicit step cap).
+
+    >>> from rotordrop.params import load_machine
+    >>> s = method_scales(load_machine(), 7)
+    >>> bool(10e3 < s["race_ring_hz"][s["static_load_N"][0]] < 25e3), round(s["bounce_hz"], -1)
+    (True, 380.0)
+    """
+    rotor = Rotor.from_machine(machine) if rotor is None else rotor
+    b = machine.bearing
+    gap = machine.operation.air_gap_m
+    R_s = machine.rotor.shaft_radius_at_tdb_m
+    R_i = R_s + gap
+    ff = planar_frequencies(rotor) / (2 * np.pi)
+    W_b, m_b = static_loads(machine, rotor)
+    args = _contact_args(machine)
+    k_series = {}
+    for F in (W_b[0], high_force_N):
+        kc = contact.normal_force_derivative(contact.penetration_for_force(F, *args), *args)
+        kb = bearing.linearised_radial_stiffness(b, F)
+        k_series[F] = (kc, kb, 1 / (1 / kc + 1 / kb))
+    # the race sits between two springs to (much heavier) shaft and outer race: in parallel on it
+    f_race = {F: math.sqrt((k[0] + k[1]) / b.inner_race_mass_kg) / (2 * math.pi) for F, k in k_series.items()}
+    lam = {v: R_i ** 2 * machine.contact.mu_static * W_b[0] / (b.inner_race_inertia_kg_m2 * v)
+           for v in STICK_BANDS_M_S}
+    return {"free_free_hz": ff, "static_load_N": W_b, "mass_share_kg": m_b, "k_series": k_series,
+            "race_ring_hz": f_race,
+            "bounce_hz": math.sqrt(k_series[W_b[0]][2] / m_b[0]) / (2 * math.pi),
+            "surface_speed_m_s": rpm_to_rad_s(machine.operation.speed_rpm) * R_s,
+            "stick_rate_1_s": lam, "stable_step_s": 1.0 / (2 * np.pi * ff[n_modes - 1])}
