@@ -177,5 +177,5 @@ assert sorted(p.name for p in ex.exported.iterdir()) == ["case.toml", "figure.pn
 # (headless Chromium, `figures/fig10_explorer_app.png`):
 
 # %%
-display(Image(filename=str(FIG / "fig10_explorer_app.png"), width=900))
+display(Image(filename=str(figure_path("fig10_explorer_app.png")), width=900))
 ex.close()
