@@ -57,6 +57,7 @@ NEWTON_STEP_TOL_M = 1e-11
 # the mu bracket stops at this residual of mu - mu(v): a friction-force error of 1e-10 fn
 MU_BRACKET_TOL = 1e-10
 MU_BRACKET_MAX_ITER = 200
+_NO_STATE = (0.0,) * 16          # contact_state's shape, for an open contact
 
 
 def contact_state(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, mu_fixed):
@@ -121,8 +122,10 @@ def newton_offset(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, mu_fixed, max_iter)
 
     A backtracking line search on the residual (with a radial clearance only a few balls carry a
     light load and the plain Newton step can cycle), and no step that opens the contact (the
-    residual is not smooth there). Returns ``(dx, dy, iterations)``, ``iterations < 0`` if it
-    did not converge.
+    residual is not smooth there). Returns ``(dx, dy, iterations, state, sx, sy)``: the solution,
+    ``iterations < 0`` if it did not converge, and the ``contact_state`` at ``d - s``, the point
+    before the last (converged, below ``NEWTON_STEP_TOL_M``) step ``s = (sx, sy)``, from which
+    ``converged_state`` extrapolates the forces at the solution.
     """
     gap = p.race_bore_radius_m - p.shaft_radius_m
     st = contact_state(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, mu_fixed)
@@ -142,8 +145,9 @@ def newton_offset(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, mu_fixed, max_iter)
             sy *= 0.5
         step = math.sqrt(sx * sx + sy * sy)
         if step < NEWTON_STEP_TOL_M:
-            return dx + sx, dy + sy, it + 1
+            return dx + sx, dy + sy, it + 1, st, sx, sy
         r0 = math.sqrt(rx * rx + ry * ry)
+        trial = st
         for _ in range(40):
             trial = contact_state(px, py, vx, vy, w_s, w_i, cage, p, dx + sx, dy + sy, mu_fixed)
             if math.sqrt(trial[0] ** 2 + trial[1] ** 2) < r0 or step < NEWTON_STEP_TOL_M:
@@ -154,13 +158,37 @@ def newton_offset(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, mu_fixed, max_iter)
         dx += sx
         dy += sy
         st = trial
-    return dx, dy, -max_iter
+    return dx, dy, -max_iter, st, 0.0, 0.0
 
 
 newton_offset = _jit(newton_offset)
 
 
-def race_equilibrium(px, py, vx, vy, w_s, w_i, cage, p, d0x, d0y):
+def converged_state(px, py, vx, vy, w_s, w_i, p, st, dx, dy, sx, sy):
+    """Forces at the Newton solution ``d`` from the state ``st`` at ``d - s`` (``newton_offset``).
+
+    The last step ``s`` is below ``NEWTON_STEP_TOL_M`` (1e-11 m), so the contact force is carried
+    to the solution by its Jacobian, ``f(c - s) = f(c) - A s`` (c = u - d), instead of evaluating
+    the contact and the 27-ball set once more: the error is ~ |f''| s^2 < 1e-7 N, a 1e-10 part of
+    a kN contact force. Normal force, friction coefficient and slip speed follow from that force
+    and the exact normal at ``d``; the largest ball load (a recorded output only) is ``st``'s.
+    Returns ``(fx, fy, fn, mu, v_slip, qmax, penetration)``.
+    """
+    fx = st[2] - (st[9] * sx + st[10] * sy)
+    fy = st[3] - (st[11] * sx + st[12] * sy)
+    cx, cy = px - dx, py - dy
+    rc = math.sqrt(cx * cx + cy * cy)
+    nx, ny = cx / rc, cy / rc
+    fn = fx * nx + fy * ny                 # f = fn (n + mu t), t = (-ny, nx)
+    mu = 0.0 if fn == 0.0 else (-ny * fx + nx * fy) / fn
+    vs = slip_velocity(nx, ny, vx, vy, w_s, w_i, p.shaft_radius_m, p.race_bore_radius_m)
+    return fx, fy, fn, mu, vs, st[7], rc - (p.race_bore_radius_m - p.shaft_radius_m)
+
+
+converged_state = _jit(converged_state)
+
+
+def race_equilibrium(px, py, vx, vy, w_s, w_i, cage, p, d0x, d0y, exact=True):
     """Quasi-static inner race: offset ``d`` from the outer race where contact and ball forces balance.
 
     ``(px, py)``, ``(vx, vy)``: shaft centre minus outer-race centre, position and velocity;
@@ -170,8 +198,11 @@ def race_equilibrium(px, py, vx, vy, w_s, w_i, cage, p, d0x, d0y):
     ``d(mu)`` is smooth, and ``h(mu) = mu - mu_law(v_slip(d(mu)))`` is continuous with
     ``h(-mu_s) <= 0 <= h(mu_s)`` because the law is bounded by ``mu_s`` -- so a root exists and
     the Illinois false-position iteration finds one. Returns ``(dx, dy, fx, fy, fn, mu, v_slip,
-    qmax, penetration, iterations)``; ``(fx, fy)`` is the force on the race from the shaft (the
-    shaft feels its negative); ``iterations < 0``: no convergence.
+    qmax, penetration, iterations, state)``; ``(fx, fy)`` is the force on the race from the shaft
+    (the shaft feels its negative); ``iterations < 0``: no convergence; ``state`` the last
+    ``contact_state`` (its Jacobian blocks feed ``predict_offset``; zeros with the contact open).
+    ``exact=False``: the forces at the solution are carried from the last Newton iterate by
+    ``converged_state`` instead of one more ``contact_state``.
     """
     gap = p.race_bore_radius_m - p.shaft_radius_m
     r = math.sqrt(px * px + py * py)
@@ -181,16 +212,20 @@ def race_equilibrium(px, py, vx, vy, w_s, w_i, cage, p, d0x, d0y):
         else:
             nx, ny = 1.0, 0.0
         vs = slip_velocity(nx, ny, vx, vy, w_s, w_i, p.shaft_radius_m, p.race_bore_radius_m)
-        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, vs, 0.0, r - gap, 0
+        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, vs, 0.0, r - gap, 0, _NO_STATE
     dx, dy = d0x, d0y
     # a warm start that leaves no penetration is useless: start from the centred race
     cx, cy = px - dx, py - dy
     if math.sqrt(cx * cx + cy * cy) <= gap:
         dx, dy = 0.0, 0.0
-    ex, ey, its = newton_offset(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, math.nan, NEWTON_LAW_MAX_ITER)
+    ex, ey, its, st, sx, sy = newton_offset(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, math.nan,
+                                            NEWTON_LAW_MAX_ITER)
     if its > 0:
-        st = contact_state(px, py, vx, vy, w_s, w_i, cage, p, ex, ey, math.nan)
-        return ex, ey, st[2], st[3], st[4], st[5], st[6], st[7], st[8], its
+        if exact:
+            st = contact_state(px, py, vx, vy, w_s, w_i, cage, p, ex, ey, math.nan)
+            return ex, ey, st[2], st[3], st[4], st[5], st[6], st[7], st[8], its, st
+        fx, fy, fn, mu, vs, qmax, pen = converged_state(px, py, vx, vy, w_s, w_i, p, st, ex, ey, sx, sy)
+        return ex, ey, fx, fy, fn, mu, vs, qmax, pen, its, st
     total = -its
     mus = p.mu_static
     lo, hi = -mus, mus
@@ -198,10 +233,10 @@ def race_equilibrium(px, py, vx, vy, w_s, w_i, cage, p, d0x, d0y):
     h_lo = h_hi = 0.0
     for end in range(2):
         m = lo if end == 0 else hi
-        ex, ey, k = newton_offset(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, m, NEWTON_MAX_ITER)
+        ex, ey, k, st, _sx, _sy = newton_offset(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, m, NEWTON_MAX_ITER)
         total += abs(k)
         if k < 0:
-            return ex, ey, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -total
+            return ex, ey, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -total, st
         st = contact_state(px, py, vx, vy, w_s, w_i, cage, p, ex, ey, m)
         hv = m - friction_coefficient(st[6], p.mu_kinetic, mus, p.slip_velocity_reg_m_s)
         if end == 0:
@@ -215,15 +250,15 @@ def race_equilibrium(px, py, vx, vy, w_s, w_i, cage, p, d0x, d0y):
             m = 0.5 * (lo + hi)
         else:
             m = hi - h_hi * (hi - lo) / (h_hi - h_lo)
-        ex, ey, k = newton_offset(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, m, NEWTON_MAX_ITER)
+        ex, ey, k, st, _sx, _sy = newton_offset(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, m, NEWTON_MAX_ITER)
         total += abs(k)
         if k < 0:
-            return ex, ey, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -total
+            return ex, ey, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -total, st
         dx, dy = ex, ey
         st = contact_state(px, py, vx, vy, w_s, w_i, cage, p, ex, ey, m)
         hv = m - friction_coefficient(st[6], p.mu_kinetic, mus, p.slip_velocity_reg_m_s)
         if abs(hv) < MU_BRACKET_TOL or hi - lo < MU_BRACKET_TOL:
-            return ex, ey, st[2], st[3], st[4], m, st[6], st[7], st[8], total
+            return ex, ey, st[2], st[3], st[4], m, st[6], st[7], st[8], total, st
         if hv < 0.0:          # Illinois: halve the stale end's h when the same end is kept twice
             lo, h_lo = m, hv
             if side == -1:
@@ -234,7 +269,7 @@ def race_equilibrium(px, py, vx, vy, w_s, w_i, cage, p, d0x, d0y):
             if side == 1:
                 h_lo *= 0.5
             side = 1
-    return dx, dy, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -total
+    return dx, dy, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -total, st
 
 
 race_equilibrium = _jit(race_equilibrium)
@@ -258,12 +293,68 @@ def race_forces(px, py, vx, vy, w_s, w_i, cage, p, dx, dy):
 race_forces = _jit(race_forces)
 
 
+#: columns of the race memory per bearing: offset d (2), shaft position u (2), dd/du (4),
+#: dd/dv_slip (2), contact normal n (2) and slip speed v_slip (1) of the last solution
+RACE_MEMORY_COLS = 13
+
+
+@nb.njit(cache=True)
+def predict_offset(g, b, px, py, vx, vy, w_s, w_i, p):
+    """First guess of the race offset at shaft position ``u = (px, py)`` from the last solution.
+
+    The equilibrium ``r = F_contact(u - d, v_slip) + F_balls(d) = 0`` moves with the shaft as
+    ``dd = (A + K)^-1 (A du + g dv)`` (implicit-function theorem; ``A`` the contact's Jacobian
+    in ``c = u - d``, ``K`` the ball set's stiffness, ``g = fn t dmu/dv`` the friction force's
+    slope in the slip speed, all at the last solution, ``remember_offset``), where ``dv`` is the
+    change of the slip speed at the last normal (shaft and race velocities and spins; the part
+    through the normal is in ``A``). So ``d ~ d_last + dd`` and Newton starts within the change
+    of these slopes between two stages: in the stick band of the friction law, where the slip
+    speed moves the friction force most, as well as in slip.
+    """
+    ux, uy = px - g[b, 2], py - g[b, 3]
+    dv = slip_velocity(g[b, 10], g[b, 11], vx, vy, w_s, w_i, p.shaft_radius_m, p.race_bore_radius_m) - g[b, 12]
+    return (g[b, 0] + g[b, 4] * ux + g[b, 5] * uy + g[b, 8] * dv,
+            g[b, 1] + g[b, 6] * ux + g[b, 7] * uy + g[b, 9] * dv)
+
+
+@nb.njit(cache=True)
+def remember_offset(g, b, px, py, dx, dy, st, p):
+    """Store ``u``, ``dd/du = (A + K)^-1 A``, ``dd/dv = (A + K)^-1 g``, ``n`` and ``v_slip`` of the
+    solution ``d`` (``st``: its ``contact_state``, or the one of the last Newton iterate)."""
+    g[b, 2] = px
+    g[b, 3] = py
+    a11, a12, a21, a22 = st[9], st[10], st[11], st[12]
+    j11, j12, j21, j22 = a11 + st[13], a12 + st[14], a21 + st[14], a22 + st[15]
+    det = j11 * j22 - j12 * j21
+    cx, cy = px - dx, py - dy
+    rc = math.sqrt(cx * cx + cy * cy)
+    if det == 0.0 or not math.isfinite(det) or st[4] == 0.0 or rc == 0.0:   # open contact: no slopes
+        for q in range(4, RACE_MEMORY_COLS):
+            g[b, q] = 0.0
+        return
+    nx, ny = cx / rc, cy / rc
+    vs = st[6]
+    gs = st[4] * friction_coefficient_slope(vs, p.mu_kinetic, p.mu_static, p.slip_velocity_reg_m_s)
+    gx, gy = -ny * gs, nx * gs                      # g = fn t dmu/dv, t = (-ny, nx)
+    g[b, 4] = (j22 * a11 - j12 * a21) / det
+    g[b, 5] = (j22 * a12 - j12 * a22) / det
+    g[b, 6] = (-j21 * a11 + j11 * a21) / det
+    g[b, 7] = (-j21 * a12 + j11 * a22) / det
+    g[b, 8] = (j22 * gx - j12 * gy) / det
+    g[b, 9] = (-j21 * gx + j11 * gy) / det
+    g[b, 10] = nx
+    g[b, 11] = ny
+    g[b, 12] = vs
+
+
 @nb.njit(cache=True)
 def rhs(t, y, p, m, race_guess, out, aux):
     """Right-hand side of the drop equations; fills ``out`` (dy/dt) and ``aux``; returns a status.
 
     ``p``: ``KernelParams``; ``m``: ``ModalArrays``; ``race_guess`` (2, 2): the last race offset
-    per bearing (the Newton warm start, updated in place). Status ``RHS_OK``, or
+    per bearing (the Newton warm start, updated in place), or (2, ``RACE_MEMORY_COLS``): also the
+    shaft position and the sensitivity of that solution, from which ``predict_offset`` starts
+    Newton (and ``race_equilibrium(..., exact=False)`` saves its last evaluation). Status ``RHS_OK``, or
     ``RHS_NEWTON_FAILED`` if a race equilibrium did not converge (runaway penetration is judged by
     ``integrate`` on accepted steps, from ``aux``).
     """
@@ -293,6 +384,7 @@ def rhs_split(t, y, p, m, race_guess, out, aux, with_linear):
     irace = off.race
     status = RHS_OK
     race_mass = p.race_mass
+    predict = race_guess.shape[1] >= RACE_MEMORY_COLS
     w = y[iw]
     torque = 0.0
     rigid = p.rigid_support
@@ -325,13 +417,20 @@ def rhs_split(t, y, p, m, race_guess, out, aux, with_linear):
             it = 0
             tx, ty = -bx, -by
         else:
-            dx, dy, fx, fy, fn, mu, vs, qmax, pen, it = race_equilibrium(
-                sx - ox, sy - oy, svx - ovx, svy - ovy, w, wi, y[icage + b], p, race_guess[b, 0], race_guess[b, 1])
+            px, py = sx - ox, sy - oy
+            if predict:
+                d0x, d0y = predict_offset(race_guess, b, px, py, svx - ovx, svy - ovy, w, wi, p)
+            else:
+                d0x, d0y = race_guess[b, 0], race_guess[b, 1]
+            dx, dy, fx, fy, fn, mu, vs, qmax, pen, it, st = race_equilibrium(
+                px, py, svx - ovx, svy - ovy, w, wi, y[icage + b], p, d0x, d0y, not predict)
             if it < 0:
                 status = RHS_NEWTON_FAILED
             else:
                 race_guess[b, 0] = dx
                 race_guess[b, 1] = dy
+                if predict:
+                    remember_offset(race_guess, b, px, py, dx, dy, st, p)
             tx, ty = fx, fy
             bx, by = -fx, -fy
         if b == 0:

@@ -56,6 +56,11 @@ def lawson_step_limit(model, omega_rad_s: float) -> float:
     return min(LAWSON_MAX_STEP_S, STABILITY_FACTOR / max(omega_rad_s * rho, 1e-30))
 
 
+#: start each inner-race Newton solve from the implicit-function prediction of the last solution
+#: (``kernel.predict_offset``) rather than the last solution itself; False restores the plain warm
+#: start and the extra force evaluation at the solution (the bench times both in one run)
+RACE_PREDICTOR = True
+
 #: the Lawson scheme's step never exceeds this (free flight before the impact is smooth)
 LAWSON_MAX_STEP_S = 1e-3
 
@@ -89,7 +94,7 @@ def integrate_history(case, model, progress=False, chunks=1) -> tuple:
     t_wall = time.perf_counter()
     y = model.y0.copy()
     n = y.size
-    race_guess = np.zeros((2, 2))
+    race_guess = np.zeros((2, kernel.RACE_MEMORY_COLS if RACE_PREDICTOR else 2))
     k1 = np.zeros(n)
     aux1 = np.zeros(N_AUX)
     args = (model.params, model.modal, race_guess)
