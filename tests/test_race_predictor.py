@@ -1,0 +1,85 @@
+"""The inner-race predictor (``kernel.predict_offset``, ``simulate.RACE_PREDICTOR``) changes the
+cost of the race equilibrium, not its answer: results move only at the Newton tolerance.
+
+Numbers behind these bounds (one run, 1 s drops): reference drop (DOPRI5) 4.12 -> 3.07 Newton
+iterations per right-hand-side call (both bearings), first-impact peaks 4e-12 apart, energy
+residual 1.889e-4 J both ways; whirl case (mu_k 0.3, phase 0) 5.11 -> 3.82 iterations per call,
+"backward_whirl" at both TDBs either way.
+"""
+import importlib
+import math
+
+import numpy as np
+import pytest
+
+from rotordrop.drop import DropCase, classify, kernel, simulate
+from rotordrop.drop.diagnostics import first_impact
+from rotordrop.drop.model import build_model
+
+simulate_module = importlib.import_module("rotordrop.drop.simulate")
+
+
+def _run(case, predictor, monkeypatch):
+    with monkeypatch.context() as mp:
+        mp.setattr(simulate_module, "RACE_PREDICTOR", predictor)
+        return simulate(case)
+
+
+def _residual(r):
+    return float(np.max(np.abs(r.energy["total"] - r.energy["total"][0])))
+
+
+@pytest.fixture(scope="module")
+def params():
+    return build_model(DropCase()).params
+
+
+def test_the_prediction_is_second_order_in_the_shaft_move(params):
+    # a loaded contact in slip: solve at u, predict at u + du, compare with the exact solution
+    u = np.array([0.0, -1.03e-4])
+    vel = (0.01, 0.0, 1885.0, 1700.0)
+    g = np.zeros((2, kernel.RACE_MEMORY_COLS))
+    sol = kernel.race_equilibrium(*u, *vel, 0.3, params, 0.0, -2e-6, True)
+    g[0, :2] = sol[:2]
+    kernel.remember_offset(g, 0, *u, sol[0], sol[1], sol[10], params)
+    errors = []
+    for step in (1e-7, 2e-7):
+        v = u + step * np.array([0.6, -0.8])
+        exact = kernel.race_equilibrium(*v, *vel, 0.3, params, sol[0], sol[1], True)
+        pred = kernel.predict_offset(g, 0, *v, *vel, params)
+        errors.append(math.hypot(pred[0] - exact[0], pred[1] - exact[1]))
+        # far better than the last solution as a start
+        assert errors[-1] < 0.02 * math.hypot(sol[0] - exact[0], sol[1] - exact[1])
+    assert errors[1] == pytest.approx(4 * errors[0], rel=0.2)      # the error left is O(du^2)
+
+
+def test_the_forces_carried_to_the_solution_match_an_evaluation_there(params):
+    args = (0.0, -1.03e-4, 0.01, 0.0, 1885.0, 1884.0, 0.3, params)  # slip speed in the stick band
+    for start in ((0.0, -2e-6), (3e-7, -1.5e-6)):
+        fast = kernel.race_equilibrium(*args, *start, False)
+        exact = kernel.race_equilibrium(*args, *start, True)
+        assert fast[9] > 0 and fast[:2] == exact[:2]
+        assert np.allclose(fast[2:7] + fast[8:9], exact[2:7] + exact[8:9], rtol=1e-9, atol=1e-12)
+        assert fast[7] == pytest.approx(exact[7], rel=1e-5)     # largest ball load: the last iterate's
+
+
+def test_reference_drop_is_unchanged_and_cheaper(monkeypatch):
+    case = DropCase(t_end_s=0.06)
+    old, new = (_run(case, flag, monkeypatch) for flag in (False, True))
+    assert np.allclose(new.impact_peaks(), old.impact_peaks(), rtol=1e-6, atol=0.0)
+    assert new.stats["steps"] == old.stats["steps"]
+    assert _residual(new) == pytest.approx(_residual(old), rel=1e-3)
+    per_call = [r.stats["newton_iterations"] / r.stats["rhs_calls"] for r in (old, new)]
+    assert per_call[1] < 0.85 * per_call[0]
+
+
+@pytest.mark.parametrize("phase", [0.0, 1.0, 4.0])
+def test_whirl_labels_do_not_move(phase, monkeypatch):
+    case = DropCase(t_end_s=0.3, mu_kinetic=0.3, drop_phase_rad=phase)
+    old, new = (_run(case, flag, monkeypatch) for flag in (False, True))
+    assert classify(new).label == classify(old).label == ("backward_whirl", "backward_whirl")
+    assert np.allclose(classify(new).whirl_speed_ratio, classify(old).whirl_speed_ratio, atol=0.01)
+    assert first_impact(new)[0].peak_N == pytest.approx(first_impact(old)[0].peak_N, rel=1e-6)
+    # the whirl itself is chaotic (runs part after the first impacts): the energy budget closes
+    # as well either way, not to the digit
+    assert _residual(new) < 2 * _residual(old) + 1e-6
