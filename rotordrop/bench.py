@@ -27,7 +27,9 @@ numba compile warm-up. Reported (one JSON object with ``--json``):
   (``max |total - total(0)|`` of ``DropResult.energy``, J); ``speedup_vs_dopri5`` = DOPRI5's median
   wall / Lawson's (``whirl_speedup_vs_dopri5`` the same on the whirl case); the headline
   ``real_time_factor`` and ``whirl_real_time_factor`` are the default integrator's. This ratio,
-  measured in one process, is the figure that decides on a shared, noisy machine.
+  measured in one process, is the figure that decides on a shared, noisy machine;
+* ``race_predictor``: the inner-race predictor off and on (``race_predictor_speed``), same run,
+  on the reference and the whirl case: Newton iterations per call, wall time and their ratio.
 """
 from __future__ import annotations
 
@@ -112,7 +114,7 @@ def where_the_time_goes(case, repeats=3) -> dict:
     ys = {"contact": np.ascontiguousarray(y[touching]), "free": np.ascontiguousarray(y[~touching])}
     out = np.zeros(model.y0.size)
     aux = np.zeros(N_AUX)
-    args = (model.params, model.modal, np.zeros((2, 2)))
+    args = (model.params, model.modal, np.zeros((2, kernel.RACE_MEMORY_COLS if _predictor_on() else 2)))
     per_call, iters = {}, {}
     for name in ("free", "contact"):
         states = ys[name]
@@ -137,6 +139,52 @@ def where_the_time_goes(case, repeats=3) -> dict:
         "mean_step_us": 1e6 * case.t_end_s / steps,
         "contact_fraction_of_steps": float(touching.mean()),
     }
+
+
+def _predictor_on() -> bool:
+    import importlib
+    return importlib.import_module("rotordrop.drop.simulate").RACE_PREDICTOR
+
+
+def race_predictor_speed(case, repeats=3) -> dict:
+    """The inner-race predictor (``drop.simulate.RACE_PREDICTOR``, ``kernel.predict_offset``) off
+    and on, same drops, same run, repeats interleaved: the reference ``case`` and the whirl case
+    (mu_kinetic 0.3, drop phase 0), each with its integrator. Per case: Newton iterations per
+    right-hand-side call, wall time, ``speedup`` (off / on), the largest relative change of the
+    impact peaks, the energy residuals and (whirl) the labels either way.
+    """
+    import importlib
+
+    from .drop import classify
+    sim = importlib.import_module("rotordrop.drop.simulate")
+    cases = {"reference": case, "whirl": case.replace(mu_kinetic=0.3, drop_phase_rad=0.0)}
+    keep = sim.RACE_PREDICTOR
+    walls = {(name, flag): [] for name in cases for flag in (False, True)}
+    results = {}
+    try:
+        for _ in range(repeats):
+            for name, c in cases.items():
+                for flag in (False, True):
+                    sim.RACE_PREDICTOR = flag
+                    results[name, flag] = sim.simulate(c)
+                    walls[name, flag].append(results[name, flag].stats["wall_s"])
+    finally:
+        sim.RACE_PREDICTOR = keep
+    out = {}
+    for name in cases:
+        old, new = results[name, False], results[name, True]
+        w_old, w_new = statistics.median(walls[name, False]), statistics.median(walls[name, True])
+        row = {"integrator": cases[name].integrator,
+               "newton_iterations_per_rhs_call_off": old.stats["newton_iterations"] / old.stats["rhs_calls"],
+               "newton_iterations_per_rhs_call_on": new.stats["newton_iterations"] / new.stats["rhs_calls"],
+               "wall_s_off": w_old, "wall_s_on": w_new, "speedup": w_old / w_new,
+               "steps_off": old.stats["steps"], "steps_on": new.stats["steps"],
+               "impact_peak_rel_change": float(np.max(np.abs(new.impact_peaks() / old.impact_peaks() - 1.0))),
+               "energy_residual_J_off": _energy_residual_J(old), "energy_residual_J_on": _energy_residual_J(new)}
+        if name == "whirl":
+            row["label_off"], row["label_on"] = list(classify(old).label), list(classify(new).label)
+        out[name] = row
+    return {"race_predictor": out}
 
 
 def baseline_solve_ivp(case):
@@ -211,6 +259,7 @@ def run_bench(t_end_s=1.0, repeats=3, baseline_window_s=0.012, machine=None) -> 
     bwall, bsteps = baseline_solve_ivp(window)
     cost = where_the_time_goes(case, repeats)
     whirl = whirl_speed(case, repeats)
+    predictor = race_predictor_speed(case, repeats)
     return {
         "simulated_s": t_end_s,
         "integrator": case.integrator,
@@ -233,6 +282,7 @@ def run_bench(t_end_s=1.0, repeats=3, baseline_window_s=0.012, machine=None) -> 
         "repeats": repeats,
         **methods,
         **whirl,
+        **predictor,
         **cost,
         **sweep_parallel_speedup(),
     }
