@@ -18,6 +18,11 @@ the step follows what stays explicit: the impact (error control), the gyroscopic
 massless race (contact and ball set in series, ~1e8 N/m at the TDB node) and the friction stick
 band on the race spin (``R_i^2 mu_s F_n / (J_i v_reg)``). The error estimate is made in the
 transformed variables and mapped back with ``exp(h L)``.
+
+numba's cache keys ``integrate_lawson`` on this file alone, yet it compiles ``kernel.rhs_split``
+(the race equilibrium and its predictor included) into itself: after a change to ``kernel.py``
+without one here, delete the ``*.nbi``/``*.nbc`` files in ``__pycache__`` (or touch this file),
+or the cached Lawson kernel keeps the old right-hand side.
 """
 from __future__ import annotations
 
