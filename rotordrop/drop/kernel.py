@@ -385,6 +385,7 @@ def rhs_split(t, y, p, m, race_guess, out, aux, with_linear):
     status = RHS_OK
     race_mass = p.race_mass
     predict = race_guess.shape[1] >= RACE_MEMORY_COLS
+    gap2 = (p.race_bore_radius_m - p.shaft_radius_m) ** 2
     w = y[iw]
     torque = 0.0
     rigid = p.rigid_support
@@ -420,6 +421,9 @@ def rhs_split(t, y, p, m, race_guess, out, aux, with_linear):
             px, py = sx - ox, sy - oy
             if predict:
                 d0x, d0y = predict_offset(race_guess, b, px, py, svx - ovx, svy - ovy, w, wi, p)
+                cx, cy = px - d0x, py - d0y
+                if cx * cx + cy * cy <= gap2:       # a prediction that opens the contact: the last solution
+                    d0x, d0y = race_guess[b, 0], race_guess[b, 1]
             else:
                 d0x, d0y = race_guess[b, 0], race_guess[b, 1]
             dx, dy, fx, fy, fn, mu, vs, qmax, pen, it, st = race_equilibrium(
