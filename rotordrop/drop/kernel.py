@@ -8,8 +8,8 @@ Method choices (why it is fast and still accurate; notebook 06 shows the converg
 * The inner races are *quasi-static in translation*: a 0.06 kg ring on a ~1e8-1e9 N/m ball set
   rings at 10-20 kHz, which would force microsecond steps. Treating it as massless, the race
   offset ``d`` from the outer race solves ``F_contact(u - d) + F_balls(d) = 0`` (Eqs. 2-8 with
-  Eqs. 14-20) by Newton's method in every right-hand-side call, warm-started from the last
-  solution. The shaft then feels the ball-set force through the contact in series, exactly.
+  Eqs. 14-20) by Newton's method in every right-hand-side call, started from the last solution
+  moved by its implicit-function derivative (``predict_offset``). The shaft then feels the ball-set force through the contact in series, exactly.
 * Race spin is a state: friction (Eqs. 9-13, regularised Coulomb with a stick band of width
   ``v_reg``) spins it up and the rotor down. The stick band's stiffness R_i^2 mu_s F_n/(J_i v_reg)
   stays within the step sizes that the impacts need anyway.
