@@ -32,11 +32,12 @@ import numba as nb
 import numpy as np
 
 from .. import bearing, contact, thrust
-from . import layout
+from . import layout, numba_cache
 from .layout import (A_DX, A_DY, A_FN, A_FT, A_FX, A_FY, A_FZ, A_ITER, A_PEN, A_QMAX, A_THRUST, A_VSLIP,
                      A_WDOT, AUX_PER_BEARING, BUFFER_FULL, DONE, FAIL_NEWTON, FAIL_NONFINITE, FAIL_STEP,
                      RHS_NEWTON_FAILED, RHS_OK, STOP_AMB, STOP_PENETRATION)
 
+numba_cache.ensure_fresh()        # before anything here is compiled or loaded from numba's cache
 _jit = nb.njit(cache=True)
 normal_force = _jit(contact.normal_force)
 normal_force_derivative = _jit(contact.normal_force_derivative)
