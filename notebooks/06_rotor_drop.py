@@ -699,8 +699,11 @@ assert abs(f_rock / f_pend - 1) < 0.05                  # rocking like a pendulu
 seized_machine = dataclasses.replace(m, bearing=dataclasses.replace(b, inner_race_inertia_kg_m2=1.0))
 whirl_free, w_wf = simulate_timed(DropCase(mu_kinetic=0.3, t_end_s=0.3))
 whirl_seized, w_ws = simulate_timed(DropCase(machine=seized_machine, mu_kinetic=0.3, t_end_s=0.2))
+# the paper's own model choices on the reference drop (mu_k 0.1, free race): no gyroscopics, no damping
+paper_like, w_pl = simulate_timed(DropCase(t_end_s=0.3, gyroscopic=False, modal_damping_ratio=0.0))
 rows = []
-for name, r in (("free race, μ_k 0.3", whirl_free), ("seized race, μ_k 0.3", whirl_seized)):
+for name, r in (("free race, μ_k 0.3", whirl_free), ("seized race, μ_k 0.3", whirl_seized),
+                ("reference μ_k 0.1, no gyroscopics, no damping", paper_like)):
     c = classify(r)
     over18 = r.t[np.argmax(r.contact_force_N.max(axis=1) > 18e3)] if r.contact_force_N.max() > 18e3 else None
     rows.append(f"| {name} | {' / '.join(c.label)} | {c.whirl_speed_ratio[0]:+.2f} / {c.whirl_speed_ratio[1]:+.2f} | "
@@ -712,6 +715,10 @@ assert classify(whirl_free).label == ("backward_whirl", "backward_whirl")
 assert all(-0.5 < w < -0.3 for w in classify(whirl_free).whirl_speed_ratio)
 assert whirl_seized.stopped is not None and "air gap" in whirl_seized.stopped
 assert whirl_seized.contact_force_N.max() > 18e3
+# without gyroscopics and damping the flexible rotor at the paper's friction bounces harder, and its orbit
+# drifts against the spin, but it is not yet a sustained whirl in contact (classify: bouncing)
+assert set(classify(paper_like).label) <= {"bouncing", "rolling"}
+assert paper_like.contact_force_N.max() > 1.2 * ref.contact_force_N.max()
 
 # %% [markdown]
 # **The paper's "next iteration" reading.** A fixed step with every force lagged by one step
@@ -738,6 +745,9 @@ assert all(max(r.stats["peak_contact_force_N"]) < 1e5 for r in lag.values())
 assert lag[("flexible", 1e-4)].stopped is not None          # beyond the explicit stability limit
 
 # %% [markdown]
+# Dropping gyroscopics and damping, as the paper did, makes the reference drop bounce harder (third row)
+# and its orbit drift backwards, short of a sustained whirl in contact.
+#
 # So: the paper's 18 kN is the force level of a whirling drop (free race at high friction, a
 # seized race, or a rigid rotor), and of the rigid rotor integrated with a lagged contact at a
 # coarse step; its 121 kN needs a whirl that grows past the AMB air gap, which ends a real drop
