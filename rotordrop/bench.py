@@ -17,8 +17,8 @@ numba compile warm-up. Reported (one JSON object with ``--json``):
   same window (integration only, model assembly excluded on both sides);
 * ``whirl_real_time_factor``: the same for the whirl case (free race, mu_kinetic 0.3, drop phase
   0, ``t_end_s``): dry-friction backward whirl, with ``whirl_steps`` and ``whirl_label``;
-* ``sweep_parallel_speedup``: wall time of 16 short drops (0.05 s, distinct drop phases, fresh
-  stores) through ``run_sweep`` serial over the same on 2 local workers, with the 1-minute load
+* ``sweep_parallel_speedup``: wall time of 16 short drops (0.2 s, distinct drop phases, fresh
+  stores) through ``run_sweep`` serial over the same on 2 local workers (medians of 3, interleaved), with the 1-minute load
   average of the machine at the time (``sweep_parallel_speedup``);
 * ``methods``: the Lawson integrator ("lawson", ``drop.lawson``) beside the default explicit
   DOPRI5 ("dopri5"), same drop, same run, repeats interleaved: steps, rhs calls, Newton
@@ -205,14 +205,16 @@ def baseline_solve_ivp(case):
     return wall, sol.t.size - 1
 
 
-def sweep_parallel_speedup(n_cases=16, t_end_s=0.05, workers=2) -> dict:
+def sweep_parallel_speedup(n_cases=16, t_end_s=0.2, workers=2, repeats=3) -> dict:
     """Wall time of ``n_cases`` short drops (distinct drop phases, fresh stores) serial / on
-    ``workers`` local processes, both measured here in one run (the machine's load average
-    before it is reported alongside: on a shared machine other processes take cores too).
+    ``workers`` local processes, both measured here in one run, ``repeats`` times interleaved
+    (medians; the machine's load average before it is reported alongside: on a shared machine
+    other processes take cores too).
 
     Each leg is ``run_sweep`` end to end: pool start, the drops, moving the results back and
     writing the store. The CPU seconds of both legs (``sweep_*_cpu_s``, workers included) show
-    what the pool itself costs, whatever else the machine is running.
+    what the pool itself costs, whatever else the machine is running. 0.2 s drops (~0.13 s of
+    work each): with 0.05 s drops the pool's fixed start-up is a third of the parallel leg.
     """
     import math
     import os
@@ -223,21 +225,24 @@ def sweep_parallel_speedup(n_cases=16, t_end_s=0.05, workers=2) -> dict:
     warm_up()
     cases = [DropCase(t_end_s=t_end_s, drop_phase_rad=2 * math.pi * i / n_cases) for i in range(n_cases)]
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
-    walls, cpu = {}, {}
-    for n in (1, workers):
-        with tempfile.TemporaryDirectory() as store:
-            t0, c0 = time.perf_counter(), os.times()
-            rep = run_sweep(cases, store, workers=n, progress=False, warm=False)
-            walls[n] = time.perf_counter() - t0
-            c1 = os.times()                  # this process plus its reaped workers
-            cpu[n] = sum(getattr(c1, f) - getattr(c0, f) for f in ("user", "system", "children_user",
-                                                                    "children_system"))
-            if rep.failed or rep.computed != n_cases:
-                raise RuntimeError(f"sweep bench: {rep.failed} of {n_cases} drops failed")
-    return {"sweep_parallel_speedup": walls[1] / walls[workers], "sweep_cases": n_cases,
-            "sweep_case_t_end_s": t_end_s, "sweep_workers": workers, "sweep_serial_wall_s": walls[1],
-            "sweep_parallel_wall_s": walls[workers], "sweep_start_method": start_method(),
-            "sweep_load_average_1min": load, "sweep_serial_cpu_s": cpu[1], "sweep_parallel_cpu_s": cpu[workers]}
+    walls, cpu = {1: [], workers: []}, {1: [], workers: []}
+    for _ in range(repeats):
+        for n in (1, workers):
+            with tempfile.TemporaryDirectory() as store:
+                t0, c0 = time.perf_counter(), os.times()
+                rep = run_sweep(cases, store, workers=n, progress=False, warm=False)
+                walls[n].append(time.perf_counter() - t0)
+                c1 = os.times()                  # this process plus its reaped workers
+                cpu[n].append(sum(getattr(c1, f) - getattr(c0, f) for f in ("user", "system", "children_user",
+                                                                            "children_system")))
+                if rep.failed or rep.computed != n_cases:
+                    raise RuntimeError(f"sweep bench: {rep.failed} of {n_cases} drops failed")
+    med = {n: statistics.median(v) for n, v in walls.items()}
+    return {"sweep_parallel_speedup": med[1] / med[workers], "sweep_cases": n_cases,
+            "sweep_case_t_end_s": t_end_s, "sweep_workers": workers, "sweep_repeats": repeats,
+            "sweep_serial_wall_s": med[1], "sweep_parallel_wall_s": med[workers], "sweep_start_method": start_method(),
+            "sweep_load_average_1min": load, "sweep_serial_cpu_s": statistics.median(cpu[1]),
+            "sweep_parallel_cpu_s": statistics.median(cpu[workers])}
 
 
 def run_bench(t_end_s=1.0, repeats=3, baseline_window_s=0.012, machine=None) -> dict:
