@@ -585,11 +585,7 @@ def integrate(y, t, t_end, h, rtol, atol, p, m, race_guess,
         bad = False
         newton_bad = False
         for s in range(1, 7):
-            for i in range(n):
-                acc = 0.0
-                for j in range(s):
-                    acc += CA[s, j] * K[j, i]
-                ytmp[i] = y[i] + h * acc
+            stage_input(y, K, CA, s, h, ytmp)
             st = rhs(t + CC[s] * h, ytmp, p, m, race_guess, K[s], auxs)
             stats[2] += 1
             stats[3] += abs(auxs[A_ITER]) + abs(auxs[AUX_PER_BEARING + A_ITER])
@@ -649,6 +645,16 @@ def integrate(y, t, t_end, h, rtol, atol, p, m, race_guess,
     for i in range(n):
         k1[i] = K[0, i]
     return DONE, t, h, nrec
+
+
+@nb.njit(cache=True)
+def stage_input(y, K, CA, s, h, out):
+    """Runge-Kutta stage ``s`` input: ``out = y + h sum_j CA[s, j] K[j]`` (both integrators)."""
+    for i in range(y.shape[0]):
+        acc = 0.0
+        for j in range(s):
+            acc += CA[s, j] * K[j, i]
+        out[i] = y[i] + h * acc
 
 
 @nb.njit(cache=True)

@@ -32,7 +32,7 @@ import numba as nb
 import numpy as np
 
 from .kernel import ERR_FAILED, ERR_TINY, ERROR_EXPONENT, MAX_FACTOR, MIN_FACTOR, REJECT_MAX_FACTOR
-from .kernel import REJECT_MIN_FACTOR, REJECT_NONFINITE_FACTOR, SAFETY, amb_gap_reached, rhs_split
+from .kernel import REJECT_MIN_FACTOR, REJECT_NONFINITE_FACTOR, SAFETY, amb_gap_reached, rhs_split, stage_input
 from .layout import (A_ITER, A_PEN, AUX_PER_BEARING, BUFFER_FULL, DONE, FAIL_NEWTON, FAIL_NONFINITE,
                      FAIL_STEP, RHS_NEWTON_FAILED, STOP_AMB, STOP_PENETRATION)
 
@@ -125,11 +125,7 @@ def integrate_lawson(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec
         bad = False
         newton_bad = False
         for s in range(1, 7):
-            for i in range(n):
-                acc = 0.0
-                for j in range(s):
-                    acc += CA[s, j] * K[j, i]
-                ytmp[i] = y[i] + h * acc
+            stage_input(y, K, CA, s, h, ytmp)
             # to physical variables: Y = exp(c h L) V on every modal pair
             for i in range(2 * N, n):
                 yphys[i] = ytmp[i]
