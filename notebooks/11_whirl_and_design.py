@@ -11,7 +11,8 @@
 #
 # The paper's stated aim is "to find the best design for the auxiliary bearing to decrease the erratic
 # and whirling motion of the rotor after contact". Its headline forces — 18 kN in the support study
-# (Fig. 12) and 121 kN quoted for the drop — are whirl forces: a shaft that rolls *backwards* round the
+# (Fig. 12) and 121 kN quoted for the drop — are of the size that, with the paper's own equations, only
+# whirl produces (notebook 06): a shaft that rolls *backwards* round the
 # inside of its touchdown bearing (TDB), driven by dry friction, presses on it with a force that grows
 # with the whirl speed, $F_c \approx m_{\mathrm{eff}}\,\Omega_w^2\, c$ plus the rotor's own weight and
 # unbalance, instead of the ~2 kN of a bounce.
@@ -154,6 +155,9 @@ for sup in ("rigid", "design4", "design5", "design4_z05", "design4_z20"):       
     assert cell(FF, sup, 0.05)["n_backward_whirl"] == 0 and cell(FF, sup, 0.1)["n_backward_whirl"] <= 1, sup
 assert cell(FF, "rigid", 0.3)["p_backward_whirl"] > 0.5 and cell(FF, "rigid", 0.4)["p_backward_whirl"] == 1.0
 assert -0.7 < cell(FF, "rigid", 0.3)["whirl_ratio_median"] < -0.3
+# no support keeps the flexible rotor off the AMB gap up to mu_k 0.3; beyond it the whirl reaches it
+assert all(cell(FF, "rigid", mu)["p_stopped"] == 0 for mu in (0.05, 0.1, 0.2, 0.3))
+assert all(0.3 <= cell(FF, "rigid", mu)["p_stopped"] <= 0.5 for mu in (0.4, 0.5))
 for g in (FF, FS):                                   # the soft rings reach the AMB gap at the first drop
     for sup in ("design1", "design2"):
         for mu in (0.05, 0.1, 0.2, 0.3, 0.4, 0.5):
@@ -355,8 +359,9 @@ assert np.median([c["miner_damage_median"] for c in cells if c["grid"] == FF]) <
 #   they whirl in 25–88 % of drops from $\mu_k$ = 0.2 and those whirls end at the AMB gap; the two
 #   softest rings (Design_1, 2) let the shaft reach the AMB gap in 75–100 % of drops (every drop of the
 #   flexible rotor). No support (rigid outer
-#   race) never reaches the AMB gap but whirls at $\mu_k$ ≥ 0.3 with up to ~14 kN (flexible rotor) and
-#   at every friction, with 21–36 kN, for the rigid rotor.
+#   race) keeps the flexible rotor off the AMB gap over $\mu_k$ 0.1–0.3 but whirls there from $\mu_k$ = 0.2
+#   (0.12) and 0.3 (0.62) with up to ~14 kN; at $\mu_k$ 0.4–0.5 every drop whirls and 38–50 % of them reach
+#   the AMB gap. The rigid rotor on it whirls at every friction, with 21–36 kN.
 #
 # Limits of this recommendation, which is no wider than the runs: one rotor, one speed (18000 rpm),
 # the 0.1 mm / 0.2 mm gaps, eight drop phases per cell (a probability of 0/8 means < 0.37 at 95 %),
