@@ -50,10 +50,8 @@
 # ## Where each part of the paper is implemented
 
 # %%
-from importlib import import_module
-from pathlib import Path
+from rotordrop.book import chapter_status
 
-ROOT = Path.cwd().parent
 IMPLEMENTATION = [
     # paper section, equations, module, notebook
     ("2.1 equation of motion", "Eq. 1", "rotordrop.drop", "06_rotor_drop"),
@@ -74,21 +72,7 @@ IMPLEMENTATION = [
 ]
 
 
-def status(module, notebook):
-    # "rotordrop.drop, rotordrop.plots" or "rotordrop.params / data/machine.toml": every module named
-    mods = [w.strip() for w in module.replace("/", ",").split(",")]
-    mods = [w.split(" ")[0] for w in mods if w.startswith("rotordrop")]
-    ok_mod = True
-    for mod in mods:
-        try:
-            import_module(mod)
-        except ImportError:
-            ok_mod = False
-    ok_nb = all((ROOT / "notebooks" / f"{nb.strip()}.py").exists() for nb in notebook.split(","))
-    return "done" if ok_mod and ok_nb else "to come"
-
-
-rows = [(*r, status(r[2], r[3])) for r in IMPLEMENTATION]
+rows = [(*r, chapter_status(r[2], r[3])) for r in IMPLEMENTATION]
 from IPython.display import Markdown, display  # noqa: E402
 
 table = "| paper section | equations | module | notebook | status |\n|---|---|---|---|---|\n"

@@ -146,7 +146,7 @@ print(f"element 12: L = {e[0]*1e3:.3f} mm, Do = {e[1]*1e3:.1f} mm, Di = {e[2]*1e
 for name, X, unit in (("M_e [kg, kg m, kg m^2]", M_e, 1.0), ("K_e / 1e9 [N/m, N, N m]", K_e, 1e-9),
                       ("G_e * 1e6 [kg m^2 (rot), ...]", G_e, 1e6)):
     print(name)
-    print(np.array2string(X * unit, max_line_width=88, formatter={"float_kind": lambda v: f"{v:9.3g}"}))
+    print(np.array2string(X * unit, max_line_width=88, formatter={"float_kind": "{:9.3g}".format}))
 assert np.allclose(M_e, M_e.T) and np.allclose(K_e, K_e.T) and np.allclose(G_e, -G_e.T)
 
 # %% [markdown]

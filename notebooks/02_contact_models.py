@@ -46,6 +46,7 @@
 # $$v_\text{slip} = (\dot{\mathbf x}_s - \dot{\mathbf x}_i)\cdot\mathbf t + \omega_s R_s - \omega_i R_i .$$
 
 # %%
+import functools
 import math
 
 import matplotlib.pyplot as plt
@@ -188,7 +189,7 @@ print(f"shaft surface speed at {m.operation.speed_rpm:g} rpm: {v_surface:.2f} m/
       f"v_reg = {vreg:g} m/s is {100 * vreg / v_surface:.2f} % of it")
 
 # %%
-mu = lambda s: contact.friction_coefficient(s, muk, mus, vreg)
+mu = functools.partial(contact.friction_coefficient, mu_kinetic=muk, mu_static=mus, v_reg=vreg)
 assert mu(0.0) == 0.0 and all(mu(-s) == -mu(s) for s in (0.01, vreg, 0.2, 50.0))
 assert abs(mu(vreg) - mus) < 1e-15 and abs(mu(vreg * (1 + 1e-9)) - mus) < 1e-9   # continuous at the band edge
 assert abs(mu(v_surface) - muk) < 1e-12                                           # kinetic at the first touch

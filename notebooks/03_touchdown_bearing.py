@@ -49,7 +49,6 @@ import math
 import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
-from scipy.optimize import brentq
 
 from rotordrop import bearing
 from rotordrop.book import figure_path
@@ -194,7 +193,7 @@ for pd in (2e-6, 5e-6, 10e-6):
 for f in (0.51, 0.53):
     variants[f"f_i = f_o = {f:g}"] = bearing.linearised_radial_stiffness(
         dataclasses.replace(brg, inner_conformity=f, outer_conformity=f), W)
-W_match = brentq(lambda w: bearing.linearised_radial_stiffness(brg, w) - kb_paper, 20.0, 2000.0)
+W_match = bearing.load_for_stiffness(brg, kb_paper)
 
 display(Markdown(
     f"| case | $K_b$ [N/m] | vs Table 3 |\n|---|---|---|\n"

@@ -28,6 +28,7 @@ import numpy as np
 from IPython.display import Markdown, display
 
 from rotordrop import life as L
+from rotordrop import plots
 from rotordrop.book import figure_path
 from rotordrop.params import load_machine, load_paper_results
 from rotordrop.summary import life as life_summary
@@ -155,8 +156,7 @@ for k, (name, F) in enumerate(forces.items()):
 ax.axhline(paper["life_min"]["value"], color="r", lw=0.8, ls=":", label="paper: 3.9 min")
 ax.set(xlabel="equivalent load P [N]", ylabel=f"L10 at {rpm:g} rpm [min]",
        title="Eq. 40: life vs load ($L_{10} \\propto P^{-3}$)")
-sec = ax.secondary_yaxis("right", functions=(lambda t: t * rpm / 1e6, lambda r: r * 1e6 / rpm))
-sec.set_ylabel("L10 [1e6 rev]")
+plots.revolutions_axis(ax, rpm)
 ax.legend(fontsize=7)
 fig.tight_layout()
 fig.savefig(figure_path("fig08_life_vs_load.png"), dpi=120)

@@ -22,6 +22,7 @@
 # our inputs is tuned to land on a printed value.
 
 # %%
+import functools
 import math
 
 import matplotlib.image as mpimg
@@ -30,8 +31,9 @@ import numpy as np
 from IPython.display import Markdown, display
 
 from rotordrop import summary
-from rotordrop.book import figure_path
+from rotordrop.book import figure_path, markdown_table
 from rotordrop.params import load_machine
+from rotordrop.summary.grading import SECTIONS, VERDICTS, grade, section, value_text
 
 FIG = figure_path()
 SUMMARY = figure_path("reproduction_summary.json")
@@ -50,59 +52,19 @@ assert all(math.isfinite(r["ours"]) for r in rows)
 print(f"{len(rows)} rows, written to {SUMMARY.relative_to(FIG.parent)}")
 
 # %%
-def grade(r):
-    """(ratio, verdict) of one row."""
-    if not r["paper"]:
-        return None, "no paper value"
-    q = r["ours"] / r["paper"]
-    if abs(q - 1) <= 0.05:
-        return q, "within 5 %"
-    if 1 / 3 <= q <= 3:
-        return q, "same order"
-    return q, "differs"
-
-
-SECTIONS = [("Support stiffness and damping (Eqs. 21–22, Tables 3, 5, 6)", ("Ks_", "Cs1", "Cs2")),
-            ("Touchdown bearing (Eqs. 14–20, Table 3)", ("Kb",)),
-            ("Reference drop without support (Figs. 9–10)", ("max_y_", "peak_Fc_TDB1", "peak_Fc_TDB2")),
-            ("Damping supports (Fig. 12)", ("peak_Fc_TDB1_Cs", "peak_Fc_TDB2_Cs")),
-            ("Tolerance-ring designs, max displacement (Table 6)", ("table6_",)),
-            ("Axial contact (Figs. 13–14)", ("axial",)),
-            ("Bearing life (Eqs. 40–41)", ("L10", "life"))]
-
-
-def section(r):
-    best = None
-    for k, (title, prefixes) in enumerate(SECTIONS):
-        for p in prefixes:
-            if r["id"] == p or r["id"].startswith(p):
-                if best is None or len(p) > best[1]:
-                    best = (k, len(p))
-    return SECTIONS[best[0]][0] if best else "Other"
-
-
-def fmt(v):
-    return "—" if v is None else f"{v:.4g}"
-
-
-def cell(text):
-    """Text safe inside a markdown table cell (notes say |y|)."""
-    return str(text).replace("|", "\\|")
-
-
 graded = [(r, *grade(r)) for r in rows]
 out = []
 for title, _ in SECTIONS + [("Other", ())]:
     sel = [g for g in graded if section(g[0]) == title]
     if not sel:
         continue
-    out += [f"**{title}**", "", "| id | quantity | unit | paper | ours | ours/paper | verdict | explanation |",
-            "|---|---|---|---|---|---|---|---|"]
-    out += [f"| `{r['id']}` | {cell(r['quantity'])} | {r['unit']} | {fmt(r['paper'])} | {fmt(r['ours'])} | "
-            f"{'—' if q is None else f'{q:.3g}'} | {v} | {cell(r['note'])} |" for r, q, v in sel]
+    out += [f"**{title}**", "", markdown_table(
+        ["id", "quantity", "unit", "paper", "ours", "ours/paper", "verdict", "explanation"],
+        [[f"`{r['id']}`", r["quantity"], r["unit"], None if r["paper"] is None else f"{r['paper']:.4g}",
+          f"{r['ours']:.4g}", None if q is None else f"{q:.3g}", v, r["note"]] for r, q, v in sel])]
     out.append("")
 display(Markdown("\n".join(out)))
-counts = {v: sum(g[2] == v for g in graded) for v in ("within 5 %", "same order", "differs", "no paper value")}
+counts = {v: sum(g[2] == v for g in graded) for v in VERDICTS}
 display(Markdown("**Count:** " + ", ".join(f"{n} {v}" for v, n in counts.items() if n)))
 
 # %% [markdown]
@@ -136,10 +98,7 @@ fig.savefig(figure_path("fig09_ratios.png"), dpi=120)
 # %%
 by_id = {r["id"]: r for r in rows}
 
-
-def val(i, scale=1.0, unit=""):
-    r = by_id.get(i)
-    return "—" if r is None else f"{r['ours'] * scale:.3g}{unit}"
+val = functools.partial(value_text, by_id)        # val(id, scale, unit): our value as text
 
 
 ITEMS = [
@@ -169,7 +128,7 @@ ITEMS = [
     ("Life (§4)", "0.07196 million revolutions, 3.9 min at 18000 rpm", ["fig08_life_vs_load.png"], "08",
      f"{val('L10_Mrev')} million rev, {val('life_min')} min"),
 ]
-lines = ["| paper | what the paper says | ours | figure(s) |", "|---|---|---|---|"]
+table_rows = []
 present = []
 for name, says, files, nb, ours in ITEMS:
     cells = []
@@ -178,8 +137,8 @@ for name, says, files, nb, ours in ITEMS:
         cells.append(f"`{f}`" if ok else f"`{f}` (not drawn yet: run notebook {nb})")
         if ok:
             present.append((name, f))
-    lines.append(f"| {name} | {cell(says)} | {cell(ours)} | {'<br>'.join(cells)} (notebook {nb}) |")
-display(Markdown("\n".join(lines)))
+    table_rows.append([name, says, ours, f"{'<br>'.join(cells)} (notebook {nb})"])
+display(Markdown(markdown_table(["paper", "what the paper says", "ours", "figure(s)"], table_rows)))
 
 # %%
 shown = []

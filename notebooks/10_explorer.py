@@ -39,6 +39,7 @@ import tempfile
 from pathlib import Path
 
 import matplotlib.pyplot as plt
+import numpy as np
 from IPython.display import HTML, Image, display
 
 from rotordrop.book import figure_path
@@ -130,9 +131,9 @@ ex.buttons["band"].click()
 display(HTML(ex.band_html.value))
 fi = [numbers(ex.case, r)["first_impact_N"][0] for r in ex.band]
 rm = [numbers(ex.case, r)["run_max_N"][0] for r in ex.band]
-spread = lambda v: (max(v) - min(v)) / min(v)                        # noqa: E731
-print(f"TDB1 spread over the band: first impact {100 * spread(fi):.1f} %, run maximum {100 * spread(rm):.1f} %")
-assert len(ex.band) == 6 and spread(fi) < spread(rm)
+spread_fi, spread_rm = np.ptp(fi) / min(fi), np.ptp(rm) / min(rm)     # (max - min) / min
+print(f"TDB1 spread over the band: first impact {100 * spread_fi:.1f} %, run maximum {100 * spread_rm:.1f} %")
+assert len(ex.band) == 6 and spread_fi < spread_rm
 
 # %% [markdown]
 # A setting the model refuses: a 0.30 mm custom ring is so soft (Eq. 21: $K_s \propto t^3$) that the

@@ -46,6 +46,7 @@
 # checks them against it.
 
 # %%
+import functools
 import math
 
 import matplotlib.pyplot as plt
@@ -121,9 +122,7 @@ for ax, ((rotor, race), g) in zip(axes.flat, MAPS.items()):
 fig.savefig(figure_path("fig11_clean_maps.png"), dpi=120)
 
 
-def cell(grid, support, mu):
-    (c,) = [c for c in cells if c["grid"] == grid and c["support"] == support and c["mu_kinetic"] == mu]
-    return c
+cell = functools.partial(ws.cell, cells)           # cell(grid, support, mu_k): one row of the table
 
 
 # %% [markdown]

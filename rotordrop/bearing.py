@@ -53,7 +53,7 @@ from .validation import check_real
 __all__ = ["curvature_sum", "curvature_difference", "delta_star", "delta_star_hamrock_brewe", "ellipticity", "raceway_stiffness",
            "combined_stiffness", "ball_set_stiffness_constant", "raceway_constants", "cage_speed",
            "ball_set_force", "ball_set_force_stiffness", "ball_loads", "ball_deflections", "static_deflection",
-           "linearised_radial_stiffness", "max_contact_pressure", "static_limit_ball_load",
+           "linearised_radial_stiffness", "load_for_stiffness", "max_contact_pressure", "static_limit_ball_load",
            "SYMMETRIC_CAGE_ANGLE"]
 
 #: A ball straight below the centre: the ball set is mirror-symmetric about the vertical.
@@ -455,3 +455,21 @@ def linearised_radial_stiffness(bearing, load_N, cage_angle=SYMMETRIC_CAGE_ANGLE
     k = ball_set_stiffness_constant(bearing) if k_rb is None else k_rb
     dx, dy = static_deflection(bearing, load_N, cage_angle, k)
     return ball_set_force_stiffness(dx, dy, cage_angle, bearing.n_balls, k, bearing.radial_clearance_m)[4]
+
+
+def load_for_stiffness(bearing, stiffness_N_m, lo_N=20.0, hi_N=2000.0):
+    """Radial load [N] at which ``linearised_radial_stiffness`` equals ``stiffness_N_m`` (``brentq``).
+
+    The ball set stiffens with load (``K ~ W^(1/3)``), so the root in ``[lo_N, hi_N]`` is unique;
+    a stiffness outside ``[K(lo_N), K(hi_N)]`` is an error naming that range.
+
+    >>> from rotordrop.params import load_machine
+    >>> b = load_machine().bearing
+    >>> w = load_for_stiffness(b, 1.32e8)
+    >>> round(w), round(linearised_radial_stiffness(b, w) / 1.32e8, 9)
+    (146, 1.0)
+    """
+    k_lo, k_hi = linearised_radial_stiffness(bearing, lo_N), linearised_radial_stiffness(bearing, hi_N)
+    check_real("load_for_stiffness", "stiffness_N_m", stiffness_N_m, k_lo, k_hi,
+               hint=f"the stiffness between loads of {lo_N:g} and {hi_N:g} N")
+    return float(brentq(lambda w: linearised_radial_stiffness(bearing, w) - stiffness_N_m, lo_N, hi_N))

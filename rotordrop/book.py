@@ -68,6 +68,29 @@ def figure_path(name: str | None = None) -> Path:
     return FIGURE_DIR if name is None else FIGURE_DIR / name
 
 
+def chapter_status(modules: str, notebooks_: str) -> str:
+    """"done" if every ``rotordrop`` module named in ``modules`` imports and every notebook named in
+    ``notebooks_`` exists, else "to come" (the status column of the book's paper-to-module map).
+
+    ``modules`` is free text such as "rotordrop.drop, rotordrop.plots" or "rotordrop.params /
+    data/machine.toml" or "rotordrop.drop (axial DOF)"; ``notebooks_`` comma-separated stems.
+
+    >>> chapter_status("rotordrop.drop (axial DOF), rotordrop.plots", "06_rotor_drop")
+    'done'
+    >>> chapter_status("rotordrop.nonexistent", "06_rotor_drop"), chapter_status("rotordrop.drop", "99_none")
+    ('to come', 'to come')
+    """
+    from importlib import import_module
+    names = [w.strip().split(" ")[0] for w in modules.replace("/", ",").split(",")]
+    ok = True
+    for mod in (n for n in names if n.startswith("rotordrop")):
+        try:
+            import_module(mod)
+        except ImportError:
+            ok = False
+    return "done" if ok and all((NOTEBOOK_DIR / f"{nb.strip()}.py").exists() for nb in notebooks_.split(",")) else "to come"
+
+
 def notebooks() -> list:
     """The book's notebook sources, in reading order (``05b_...`` sorts after ``05_...``).
 

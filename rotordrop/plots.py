@@ -378,3 +378,10 @@ def whirl_angle_and_contact(hist, fig=None):
     axs[1].set_title("bouncing, then permanent rolling contact")
     axs[1].legend()
     return fig
+
+
+def revolutions_axis(ax, speed_rpm, label="L10 [1e6 rev]"):
+    """A right-hand axis giving a life in minutes (the left axis) as millions of revolutions."""
+    sec = ax.secondary_yaxis("right", functions=(lambda t: t * speed_rpm / 1e6, lambda r: r * 1e6 / speed_rpm))
+    sec.set_ylabel(label)
+    return sec

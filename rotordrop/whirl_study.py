@@ -35,7 +35,7 @@ import math
 import statistics
 from pathlib import Path
 
-__all__ = ["fisher_p", "design_ranking", "reachable", "map_matrix", "onset_curve", "wilson_interval", "drop_outcome", "cell_key", "load_rows", "summarise", "write_table",
+__all__ = ["cell", "fisher_p", "design_ranking", "reachable", "map_matrix", "onset_curve", "wilson_interval", "drop_outcome", "cell_key", "load_rows", "summarise", "write_table",
            "read_table", "synthetic_row", "CELL_FIELDS", "TABLE_COLUMNS", "REGENERATE"]
 
 #: the fields that name a cell (the drop phase is what varies inside one)
@@ -57,6 +57,23 @@ REGENERATE = ("sh data/sweeps/run_whirl.sh   # = for each data/sweeps/whirl_*.to
 PAPER_FORCE_N = 18e3
 
 _Z95 = 1.959963984540054
+
+
+def cell(cells, grid: str, support: str, mu_kinetic: float) -> dict:
+    """The one summary row of ``cells`` for ``grid``, ``support`` and ``mu_kinetic``.
+
+    >>> cell([{"grid": "g", "support": "rigid", "mu_kinetic": 0.3, "n_drops": 8}], "g", "rigid", 0.3)["n_drops"]
+    8
+    >>> cell([], "g", "rigid", 0.3)
+    Traceback (most recent call last):
+    ...
+    ValueError: whirl_study.cell: 0 rows for grid 'g', support 'rigid', mu_kinetic 0.3 (expected exactly one)
+    """
+    found = [c for c in cells if c["grid"] == grid and c["support"] == support and c["mu_kinetic"] == mu_kinetic]
+    if len(found) != 1:
+        raise ValueError(f"whirl_study.cell: {len(found)} rows for grid {grid!r}, support {support!r}, "
+                         f"mu_kinetic {mu_kinetic!r} (expected exactly one)")
+    return found[0]
 
 
 def wilson_interval(k: int, n: int, z: float = _Z95) -> tuple:

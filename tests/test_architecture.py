@@ -75,3 +75,15 @@ def test_no_import_cycle_in_the_package():
     graph = _import_graph()
     assert "rotordrop.fe.reduction" in graph["rotordrop.fe.rotor"]
     assert _cycles(graph) == []
+
+
+def test_no_notebook_but_the_toy_model_defines_a_function():
+    """Analysis lives in the package: a notebook calls, shows and asserts (05b shows its code on purpose)."""
+    import re
+    from pathlib import Path
+    root = Path(__file__).resolve().parent.parent / "notebooks"
+    for nb in sorted(root.glob("[0-9][0-9]*_*.py")):
+        if nb.stem.startswith("05b"):
+            continue
+        code = "\n".join(line for line in nb.read_text().splitlines() if not line.lstrip().startswith("#"))
+        assert not re.search(r"^\s*def |\blambda\b", code, flags=re.M), nb.name
