@@ -121,24 +121,29 @@ def local_executor(workers=None) -> ProcessPoolExecutor:
                                initializer=_watch_parent, initargs=(os.getpid(),))
 
 
-#: seconds a terminated worker gets to exit before it is killed
+#: seconds the running drops get to finish when a sweep stops early, before their workers are killed
+TERMINATE_GRACE_S = 30.0
+#: seconds a terminated worker gets to exit before it is killed outright
 TERMINATE_JOIN_S = 5.0
 
 
-def _terminate(executor):
-    """Stop a local pool now: kill its workers (a running drop is not waited for), then reap them.
+def _terminate(executor, grace_s=TERMINATE_GRACE_S):
+    """Stop a local pool early: cancel what has not started, let the running drops finish (up to
+    ``grace_s``), then terminate any worker still alive, and reap every worker.
 
-    ``shutdown(wait=True)`` after killing workers can block for ever in the executor's management
-    thread (seen once in a full test run: the workers dead and unreaped, the sweep waiting), so the
-    pool is shut down without waiting and each worker is joined here, with a bound.
+    Killing a worker while it sends its result leaves half a message in the result pipe; the pool's
+    manager thread then blocks on it for ever, and with it ``shutdown(wait=True)`` and the
+    interpreter's exit (seen in full test runs). So workers are killed only past the grace time.
     """
     procs = list((getattr(executor, "_processes", None) or {}).values())   # private, the only handle
+    executor.shutdown(wait=False, cancel_futures=True)      # idle workers get their exit sentinels
+    deadline = time.monotonic() + grace_s
+    for proc in procs:
+        proc.join(timeout=max(0.0, deadline - time.monotonic()))
     for proc in procs:
         if proc.is_alive():
             proc.terminate()
-    executor.shutdown(wait=False, cancel_futures=True)
-    for proc in procs:
-        proc.join(timeout=TERMINATE_JOIN_S)
+            proc.join(timeout=TERMINATE_JOIN_S)
         if proc.is_alive():
             proc.kill()
             proc.join(timeout=TERMINATE_JOIN_S)
