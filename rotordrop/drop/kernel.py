@@ -576,12 +576,7 @@ def integrate(y, t, t_end, h, rtol, atol, p, m, race_guess,
             for i in range(n):
                 k1[i] = K[0, i]
             return BUFFER_FULL, t, h, nrec
-        last = False
-        if h > h_max:
-            h = h_max
-        if t + h >= t_end:
-            h = t_end - t
-            last = True
+        h, last = clamp_step(t, t_end, h, h_max)
         bad = False
         newton_bad = False
         for s in range(1, 7):
@@ -645,6 +640,16 @@ def integrate(y, t, t_end, h, rtol, atol, p, m, race_guess,
     for i in range(n):
         k1[i] = K[0, i]
     return DONE, t, h, nrec
+
+
+@nb.njit(cache=True)
+def clamp_step(t, t_end, h, h_max):
+    """The next step: at most ``h_max``, and cut to land on ``t_end`` (then ``last`` is True)."""
+    if h > h_max:
+        h = h_max
+    if t + h >= t_end:
+        return t_end - t, True
+    return h, False
 
 
 @nb.njit(cache=True)

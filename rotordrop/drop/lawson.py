@@ -32,7 +32,8 @@ import numba as nb
 import numpy as np
 
 from .kernel import ERR_FAILED, ERR_TINY, ERROR_EXPONENT, MAX_FACTOR, MIN_FACTOR, REJECT_MAX_FACTOR
-from .kernel import REJECT_MIN_FACTOR, REJECT_NONFINITE_FACTOR, SAFETY, amb_gap_reached, rhs_split, stage_input
+from .kernel import (REJECT_MIN_FACTOR, REJECT_NONFINITE_FACTOR, SAFETY, amb_gap_reached, clamp_step, rhs_split,
+                     stage_input)
 from .layout import (A_ITER, A_PEN, AUX_PER_BEARING, BUFFER_FULL, DONE, FAIL_NEWTON, FAIL_NONFINITE,
                      FAIL_STEP, RHS_NEWTON_FAILED, STOP_AMB, STOP_PENETRATION)
 
@@ -99,12 +100,7 @@ def integrate_lawson(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec
         if nrec >= cap:
             _export_k1(K, k1)
             return BUFFER_FULL, t, h, nrec
-        last = False
-        if h > h_max:
-            h = h_max
-        if t + h >= t_end:
-            h = t_end - t
-            last = True
+        h, last = clamp_step(t, t_end, h, h_max)
         if h != h_prop:
             for s in range(1, 7):
                 for k in range(N):
