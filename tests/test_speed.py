@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from rotordrop.drop import DropCase, classify, simulate
-from rotordrop.drop.diagnostics import first_impact, rolling_time, speed_loss
+from rotordrop.drop.diagnostics import contact_events, first_impact, rolling_time, speed_loss
 from rotordrop.drop.lawson import propagator
 from rotordrop.drop.model import build_model
 from rotordrop.drop.simulate import lawson_step_limit, stable_step_limit
@@ -78,10 +78,16 @@ def test_a_borderline_phase_follows_the_tight_reference():
 def test_record_every_keeps_events_and_peaks():
     full = simulate(DropCase(t_end_s=0.05, integrator="lawson"))
     thin = simulate(DropCase(t_end_s=0.05, integrator="lawson", record_every=20))
-    assert thin.t.size < 0.3 * full.t.size and np.array_equal(thin.t[-1:], full.t[-1:])
+    assert thin.t.size < 0.4 * full.t.size and np.array_equal(thin.t[-1:], full.t[-1:])
     assert np.array_equal(thin.contact_force_N.max(axis=0), full.contact_force_N.max(axis=0))
     ev = [len(first_impact(r)) for r in (full, thin)]
     assert ev[0] == ev[1] and first_impact(thin)[0].start_s == first_impact(full)[0].start_s
+    # the refined peak uses the samples either side of the top: both are kept, so it is the same
+    # parabola (a thin record once bridged the top to the contact's end and overshot by 60 %)
+    assert np.array_equal(thin.impact_peaks(), full.impact_peaks())
+    for b in range(2):
+        thin_ev, full_ev = contact_events(thin, b), contact_events(full, b)
+        assert [(e.start_s, e.end_s) for e in thin_ev] == [(e.start_s, e.end_s) for e in full_ev]
 
 
 def test_record_every_needs_the_lawson_integrator():

@@ -104,7 +104,10 @@ class DropCase:
         (the whirl regime maps included) was computed with "dopri5".
     record_every : int
         Record every k-th accepted step (``integrator="lawson"`` only); a step where a contact
-        opens or closes, or a contact force reaches a new maximum, is always recorded.
+        opens or closes, or a contact force reaches a new maximum, is always recorded with the
+        steps either side of it (events and refined peaks are those of the full record). The
+        energy budget's race-translation term is a quadrature over the record, so it is coarser
+        (reference drop: residual 4.8e-3 J at k = 20 against 3e-4 J at k = 1).
     """
     machine: Machine | None = None
     support: str = "rigid"

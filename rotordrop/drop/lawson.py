@@ -78,7 +78,8 @@ def integrate_lawson(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec
     Same contract as ``kernel.integrate`` except: ``k1`` holds the *nonlinear part* ``N(t, y)``
     (``rhs_split(..., False)``), not ``f``. Every ``record_every``-th accepted step is recorded,
     and always a step where a contact opens or closes or a contact force passes its running
-    maximum ``peak`` (2,) (updated in place), so events and peaks are kept exactly.
+    maximum ``peak`` (2,) (updated in place), with the accepted steps just before and after it, so
+    events and peaks (refined through their neighbours, ``peaks.refined_peak``) are kept exactly.
     Returns ``(code, t, h, n_recorded)``.
     """
     n = y.shape[0]
@@ -92,12 +93,18 @@ def integrate_lawson(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec
     auxs = np.empty_like(aux1)
     Ef = np.empty((7 * N, 4))       # exp(c_s h L) per stage s and mode k: row s * N + k
     Eb = np.empty((7 * N, 4))       # exp(-c_s h L)
+    # the last accepted step, recorded only if an event follows it (a peak keeps both neighbours)
+    prev_t = t
+    prev_y = y.copy()
+    prev_aux = aux1.copy()
+    prev_recorded = True
+    record_next = False
     nrec = 0
     cap = rec_t.shape[0]
     since_rec = 0
     h_prop = -1.0
     while t < t_end:
-        if nrec >= cap:
+        if nrec + 2 > cap:
             _export_k1(K, k1)
             return BUFFER_FULL, t, h, nrec
         h, last = clamp_step(t, t_end, h, h_max)
@@ -187,12 +194,27 @@ def integrate_lawson(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec
             since_rec += 1
             stop_pen = aux1[A_PEN] > p.max_penetration_m or aux1[AUX_PER_BEARING + A_PEN] > p.max_penetration_m
             stop_amb = amb_gap_reached(y, phi_amb, p.amb_air_gap_m)
-            if event or since_rec >= record_every or last or stop_pen or stop_amb:
+            if event and not prev_recorded:      # the sample before the event
+                rec_t[nrec] = prev_t
+                rec_y[nrec, :] = prev_y
+                rec_aux[nrec, :] = prev_aux
+                nrec += 1
+            if event or record_next or since_rec >= record_every or last or stop_pen or stop_amb:
                 rec_t[nrec] = t
                 rec_y[nrec, :] = y
                 rec_aux[nrec, :] = aux1
                 nrec += 1
                 since_rec = 0
+                prev_recorded = True
+            else:
+                prev_recorded = False
+            record_next = event                  # and the sample after it
+            if record_every > 1:
+                prev_t = t
+                for i in range(n):
+                    prev_y[i] = y[i]
+                for i in range(aux1.shape[0]):
+                    prev_aux[i] = aux1[i]
             if stop_pen:
                 _export_k1(K, k1)
                 return STOP_PENETRATION, t, h, nrec
