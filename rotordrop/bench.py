@@ -28,6 +28,9 @@ numba compile warm-up. Reported (one JSON object with ``--json``):
   wall / Lawson's (``whirl_speedup_vs_dopri5`` the same on the whirl case); the headline
   ``real_time_factor`` and ``whirl_real_time_factor`` are the default integrator's. This ratio,
   measured in one process, is the figure that decides on a shared, noisy machine;
+* ``whirl_step_limits``: what holds the whirl's Lawson step (``whirl_step_limits``): the median
+  step beside the explicit stability limit of the remainder with and without the race spin, and
+  the race-spin rate of the stick band (``drop.stiffness``);
 * ``race_predictor``: the inner-race predictor off and on (``race_predictor_speed``), same run,
   on the reference and the whirl case: Newton iterations per call, wall time and their ratio.
 """
@@ -307,4 +310,31 @@ def whirl_speed(case, repeats) -> dict:
             "whirl_lawson_label": list(classify(results["lawson"]).label),
             "whirl_speedup_vs_dopri5": walls["dopri5"] / walls["lawson"],
             "whirl_energy_residual_J": _energy_residual_J(res),
-            "whirl_lawson_energy_residual_J": _energy_residual_J(results["lawson"])}
+            "whirl_lawson_energy_residual_J": _energy_residual_J(results["lawson"]),
+            "whirl_step_limits": whirl_step_limits(cases["lawson"])}
+
+
+def whirl_step_limits(whirl, times_s=(0.1, 0.2, 0.3)) -> dict:
+    """What holds the Lawson step in whirl: ``drop.stiffness.step_limits`` at recorded states.
+
+    Medians over ``times_s`` of: the accepted step around each time (+-50 steps), the explicit
+    stability limit of the Lawson remainder, the same without the two race-spin states, and the
+    race-spin relaxation rate (finite-difference Jacobian and the stick band's closed form).
+    """
+    from .drop.model import build_model
+    from .drop.simulate import integrate_history
+    from .drop.stiffness import step_limits
+    run = whirl.replace(t_end_s=max(times_s) + 0.01)
+    model = build_model(run)
+    t, y = integrate_history(run, model)[:2]
+    rows = []
+    for ts in times_s:
+        i = int(np.searchsorted(t, ts))
+        lim = step_limits(model, t[i], y[i])
+        rows.append((float(np.median(np.diff(t[max(i - 50, 0):i + 51]))), lim["step_limit_s"],
+                     lim["step_limit_without_race_spin_s"], max(lim["race_spin_rate_fd"]),
+                     max(lim["race_spin_rate_closed_form"])))
+    med = np.median(np.array(rows), axis=0)
+    return {"times_s": list(times_s), "median_step_s": float(med[0]), "step_limit_s": float(med[1]),
+            "step_limit_without_race_spin_s": float(med[2]), "race_spin_rate_fd_per_s": float(med[3]),
+            "race_spin_rate_closed_form_per_s": float(med[4])}
