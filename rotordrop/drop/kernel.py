@@ -587,20 +587,12 @@ def integrate(y, t, t_end, h, rtol, atol, p, m, race_guess,
             if st == RHS_NEWTON_FAILED:
                 newton_bad = True
         # stage 7 evaluated at the 5th-order solution (FSAL)
-        err = 0.0
         for i in range(n):
             ynew[i] = ytmp[i]
-            ei = 0.0
-            for s in range(7):
-                ei += CE[s] * K[s, i]
-            ei *= h
-            sc = atol[i] + rtol * max(abs(y[i]), abs(ynew[i]))
-            err += (ei / sc) ** 2
             if not math.isfinite(ynew[i]):
                 bad = True
-        err = math.sqrt(err / n)
-        if bad or newton_bad or not math.isfinite(err):
-            err = ERR_FAILED
+        embedded_error(K, CE, h, ytmp)
+        err = error_norm(ytmp, y, ynew, atol, rtol, bad or newton_bad)
         if err <= 1.0:
             t = t_end if last else t + h
             for i in range(n):
@@ -640,6 +632,30 @@ def integrate(y, t, t_end, h, rtol, atol, p, m, race_guess,
     for i in range(n):
         k1[i] = K[0, i]
     return DONE, t, h, nrec
+
+
+@nb.njit(cache=True)
+def embedded_error(K, CE, h, out):
+    """The embedded error estimate ``h sum_s E_s K_s`` of a Runge-Kutta step into ``out``."""
+    for i in range(out.shape[0]):
+        ei = 0.0
+        for s in range(K.shape[0]):
+            ei += CE[s] * K[s, i]
+        out[i] = h * ei
+
+
+@nb.njit(cache=True)
+def error_norm(e, y, ynew, atol, rtol, failed):
+    """RMS of ``e / (atol + rtol max(|y|, |y_new|))``; ``ERR_FAILED`` for a failed or non-finite trial."""
+    n = e.shape[0]
+    err = 0.0
+    for i in range(n):
+        sc = atol[i] + rtol * max(abs(y[i]), abs(ynew[i]))
+        err += (e[i] / sc) ** 2
+    err = math.sqrt(err / n)
+    if failed or not math.isfinite(err):
+        return ERR_FAILED
+    return err
 
 
 @nb.njit(cache=True)

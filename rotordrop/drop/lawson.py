@@ -32,8 +32,8 @@ import numba as nb
 import numpy as np
 
 from .kernel import ERR_FAILED, ERR_TINY, ERROR_EXPONENT, MAX_FACTOR, MIN_FACTOR, REJECT_MAX_FACTOR
-from .kernel import (REJECT_MIN_FACTOR, REJECT_NONFINITE_FACTOR, SAFETY, amb_gap_reached, clamp_step, rhs_split,
-                     stage_input)
+from .kernel import (REJECT_MIN_FACTOR, REJECT_NONFINITE_FACTOR, SAFETY, amb_gap_reached, clamp_step, embedded_error,
+                     error_norm, rhs_split, stage_input)
 from .layout import (A_ITER, A_PEN, AUX_PER_BEARING, BUFFER_FULL, DONE, FAIL_NEWTON, FAIL_NONFINITE,
                      FAIL_STEP, RHS_NEWTON_FAILED, STOP_AMB, STOP_PENETRATION)
 
@@ -152,27 +152,17 @@ def integrate_lawson(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec
                 K[s, k] = Eb[r, 1] * nv
                 K[s, N + k] = Eb[r, 3] * nv
         # stage 7 sits at the 5th-order solution (FSAL): yphys is y_{n+1}
-        err = 0.0
         for i in range(n):
             ynew[i] = yphys[i]
             if not math.isfinite(ynew[i]):
                 bad = True
         r6 = 6 * N
-        for i in range(n):
-            ei = 0.0
-            for s in range(7):
-                ei += CE[s] * K[s, i]
-            ytmp[i] = h * ei
+        embedded_error(K, CE, h, ytmp)
         for k in range(N):       # error of the transformed variables, mapped to y at t_{n+1}
             a, v = ytmp[k], ytmp[N + k]
             ytmp[k] = Ef[r6 + k, 0] * a + Ef[r6 + k, 1] * v
             ytmp[N + k] = Ef[r6 + k, 2] * a + Ef[r6 + k, 3] * v
-        for i in range(n):
-            sc = atol[i] + rtol * max(abs(y[i]), abs(ynew[i]))
-            err += (ytmp[i] / sc) ** 2
-        err = math.sqrt(err / n)
-        if bad or newton_bad or not math.isfinite(err):
-            err = ERR_FAILED
+        err = error_norm(ytmp, y, ynew, atol, rtol, bad or newton_bad)
         if err <= 1.0:
             t = t_end if last else t + h
             for i in range(n):
