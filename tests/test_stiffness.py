@@ -27,7 +27,7 @@ def test_race_spin_rate_is_the_stick_band_of_the_friction_law(whirl_state):
         assert abs(fd / closed - 1.0) < 0.05
 
 
-def test_in_whirl_the_race_spin_alone_holds_the_explicit_step(whirl_state):
+def test_in_whirl_the_race_spin_holds_the_lawson_step_at_its_stability_limit(whirl_state):
     model, t, y, i = whirl_state
     lim = step_limits(model, t[i], y[i])
     rate = max(lim["race_spin_rate_closed_form"])

@@ -27,9 +27,11 @@ from ..validation import check_choice, check_int, check_keys, check_real
 __all__ = ["DropCase", "load_case", "DEFAULT_MODES_PER_PLANE"]
 
 #: the integrators ``simulate`` offers (``DropCase.integrator``) and their default ``rtol``
-INTEGRATORS = ("lawson", "dopri5")
-DEFAULT_RTOL = {"lawson": 1e-6, "dopri5": 1e-5}
-DEFAULT_ATOL_M = {"lawson": 1e-11, "dopri5": 1e-10}
+INTEGRATORS = ("lawson", "dopri5", "imex")
+DEFAULT_RTOL = {"lawson": 1e-6, "dopri5": 1e-5, "imex": 5e-6}
+DEFAULT_ATOL_M = {"lawson": 1e-11, "dopri5": 1e-10, "imex": 5e-11}
+#: the integrators that can thin their record (``record_every`` > 1)
+THINNING_INTEGRATORS = ("lawson", "imex")
 
 #: modes per bending plane when ``n_modes`` is None: every planar free-free mode below
 #: ``fe.DEFAULT_CUTOFF_HZ`` (5 kHz; 7 modes for the paper rotor). Convergence: notebooks 01, 06.
@@ -70,12 +72,15 @@ class DropCase:
         Modes kept per plane (rigid-body modes included); default: every mode below 5 kHz.
     rtol : float, optional
         Relative tolerance of the adaptive integrator; default ``DEFAULT_RTOL[integrator]``
-        (1e-6 for "lawson", 1e-5 for "dopri5"; with ``atol_m`` 1e-11 / 1e-10 m the two give the
-        impact peaks to ~0.1 % of a 100x tighter run: the Lawson steps are set by the error
-        estimate, DOPRI5's by its stability limit, which makes it more accurate than its tolerance).
+        (1e-6 for "lawson", 1e-5 for "dopri5", 5e-6 for "imex"; with ``atol_m`` 1e-11 / 1e-10 m
+        "lawson" and "dopri5" give the impact peaks to ~0.1 % of a 100x tighter run: the Lawson
+        steps are set by the error estimate, DOPRI5's by its stability limit, which makes it more
+        accurate than its tolerance; "imex" at its default (atol 5e-11 m) closes the whirl's energy
+        budget as well as "dopri5" and gives the first impact to 0.1 %, but parts from the tight
+        run's rebounds after ~20 ms, so its maximum over the 50 ms impact window is not converged).
     atol_m : float, optional
         Absolute displacement tolerance; velocity tolerances are scaled from it. Default
-        ``DEFAULT_ATOL_M[integrator]`` (1e-11 m for "lawson", 1e-10 m for "dopri5").
+        ``DEFAULT_ATOL_M[integrator]`` (1e-11 m for "lawson", 1e-10 m for "dopri5", 5e-11 m for "imex").
     gyroscopic : bool
         Include the gyroscopic coupling (the paper neglected it).
     axial : bool
@@ -100,10 +105,12 @@ class DropCase:
         below the stiffest kept mode's stability limit; "lawson": Dormand-Prince 5(4) with the
         linear modal part carried exactly (``drop.lawson``), the step set by contact, friction and
         gyroscopics only -- ~1.9x faster on the reference drop, no faster in whirl (the stick band
-        of the race spin then sets the step), so not yet the default: every committed study
-        (the whirl regime maps included) was computed with "dopri5".
+        of the race spin then sets the step); "imex": the Lawson modes with the race spin's stick
+        band implicit (``drop.imex``), ~2x faster than "dopri5" in whirl at the same tolerance.
+        Neither is the default yet: every committed study (the whirl regime maps included) was
+        computed with "dopri5".
     record_every : int
-        Record every k-th accepted step (``integrator="lawson"`` only); a step where a contact
+        Record every k-th accepted step ("lawson" and "imex" only); a step where a contact
         opens or closes, or a contact force reaches a new maximum, is always recorded with the
         steps either side of it (events and refined peaks are those of the full record). The
         energy budget's race-translation term is a quadrature over the record, so it is coarser
@@ -193,8 +200,8 @@ class DropCase:
             if not isinstance(getattr(self, name), bool):
                 raise ValueError(f"{o}.{name} = {getattr(self, name)!r} must be true or false")
         check_int(o, "record_every", self.record_every, 1, 10_000)
-        if self.record_every != 1 and self.integrator != "lawson":
-            raise ValueError(f"{o}.record_every = {self.record_every!r} needs integrator='lawson' "
+        if self.record_every != 1 and self.integrator not in THINNING_INTEGRATORS:
+            raise ValueError(f"{o}.record_every = {self.record_every!r} needs integrator 'lawson' or 'imex' "
                              f"(integrator={self.integrator!r} records every step)")
         check_static_sag(m, self.support, self.air_gap_m)
 

@@ -36,6 +36,7 @@ from .kernel import (REJECT_MIN_FACTOR, REJECT_NONFINITE_FACTOR, SAFETY, amb_gap
                      error_norm, rhs_split, stage_input)
 from .layout import (A_ITER, A_PEN, AUX_PER_BEARING, BUFFER_FULL, DONE, FAIL_NEWTON, FAIL_NONFINITE,
                      FAIL_STEP, RHS_NEWTON_FAILED, STOP_AMB, STOP_PENETRATION)
+from .recording import ROWS, contact_event, new_recorder, record_step
 
 #: after an accepted step the step is kept when the controller would grow it by at most this
 #: factor: the propagators (3 transcendental functions per mode and stage) are then reused
@@ -93,37 +94,16 @@ def integrate_lawson(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec
     auxs = np.empty_like(aux1)
     Ef = np.empty((7 * N, 4))       # exp(c_s h L) per stage s and mode k: row s * N + k
     Eb = np.empty((7 * N, 4))       # exp(-c_s h L)
-    # the last accepted step, recorded only if an event follows it (a peak keeps both neighbours)
-    prev_t = t
-    prev_y = y.copy()
-    prev_aux = aux1.copy()
-    prev_recorded = True
-    record_next = False
-    nrec = 0
+    prev_t, prev_y, prev_aux, flags = new_recorder(t, y, aux1)
     cap = rec_t.shape[0]
-    since_rec = 0
     h_prop = -1.0
     while t < t_end:
-        if nrec + 2 > cap:
+        if flags[ROWS] + 2 > cap:
             _export_k1(K, k1)
-            return BUFFER_FULL, t, h, nrec
+            return BUFFER_FULL, t, h, flags[ROWS]
         h, last = clamp_step(t, t_end, h, h_max)
         if h != h_prop:
-            for s in range(1, 7):
-                for k in range(N):
-                    r = s * N + k
-                    if s > 1 and CC[s] == CC[s - 1]:          # stages 6 and 7 both at c = 1
-                        for q in range(4):
-                            Ef[r, q] = Ef[r - N, q]
-                            Eb[r, q] = Eb[r - N, q]
-                        continue
-                    propagator(m.stiffness[k], m.damping[k], CC[s] * h, Ef, r)
-                    # exp(-tau L) = exp(tau L)^-1, det exp(tau L) = exp(-d tau)
-                    inv_det = math.exp(m.damping[k] * CC[s] * h)
-                    Eb[r, 0] = Ef[r, 3] * inv_det
-                    Eb[r, 1] = -Ef[r, 1] * inv_det
-                    Eb[r, 2] = -Ef[r, 2] * inv_det
-                    Eb[r, 3] = Ef[r, 0] * inv_det
+            stage_propagators(m, CC, h, Ef, Eb, 7)
             h_prop = h
         bad = False
         newton_bad = False
@@ -169,48 +149,20 @@ def integrate_lawson(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec
                 y[i] = ynew[i]
                 K[0, i] = nl7[i]
             # record on stride, on a contact opening/closing, on a new peak, and at the end
-            event = False
-            for b in range(2):
-                fn_new = auxs[AUX_PER_BEARING * b]
-                fn_old = aux1[AUX_PER_BEARING * b]
-                if (fn_new > 0.0) != (fn_old > 0.0):
-                    event = True
-                if fn_new > peak[b]:
-                    peak[b] = fn_new
-                    event = True
+            event = contact_event(auxs, aux1, peak)
             for i in range(aux1.shape[0]):
                 aux1[i] = auxs[i]
             stats[0] += 1
-            since_rec += 1
             stop_pen = aux1[A_PEN] > p.max_penetration_m or aux1[AUX_PER_BEARING + A_PEN] > p.max_penetration_m
             stop_amb = amb_gap_reached(y, phi_amb, p.amb_air_gap_m)
-            if event and not prev_recorded:      # the sample before the event
-                rec_t[nrec] = prev_t
-                rec_y[nrec, :] = prev_y
-                rec_aux[nrec, :] = prev_aux
-                nrec += 1
-            if event or record_next or since_rec >= record_every or last or stop_pen or stop_amb:
-                rec_t[nrec] = t
-                rec_y[nrec, :] = y
-                rec_aux[nrec, :] = aux1
-                nrec += 1
-                since_rec = 0
-                prev_recorded = True
-            else:
-                prev_recorded = False
-            record_next = event                  # and the sample after it
-            if record_every > 1:
-                prev_t = t
-                for i in range(n):
-                    prev_y[i] = y[i]
-                for i in range(aux1.shape[0]):
-                    prev_aux[i] = aux1[i]
+            record_step(t, y, aux1, event, last or stop_pen or stop_amb, record_every, rec_t, rec_y, rec_aux,
+                        prev_t, prev_y, prev_aux, flags)
             if stop_pen:
                 _export_k1(K, k1)
-                return STOP_PENETRATION, t, h, nrec
+                return STOP_PENETRATION, t, h, flags[ROWS]
             if stop_amb:
                 _export_k1(K, k1)
-                return STOP_AMB, t, h, nrec
+                return STOP_AMB, t, h, flags[ROWS]
             fac = SAFETY * err ** ERROR_EXPONENT if err > ERR_TINY else MAX_FACTOR
             if not 1.0 <= fac <= KEEP_STEP_FACTOR:        # a small increase is not worth new propagators
                 h *= min(MAX_FACTOR, max(MIN_FACTOR, fac))
@@ -221,13 +173,43 @@ def integrate_lawson(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec
             if h < h_min:
                 _export_k1(K, k1)
                 if bad:
-                    return FAIL_NONFINITE, t, h, nrec
+                    return FAIL_NONFINITE, t, h, flags[ROWS]
                 if newton_bad:
-                    return FAIL_NEWTON, t, h, nrec
-                return FAIL_STEP, t, h, nrec
+                    return FAIL_NEWTON, t, h, flags[ROWS]
+                return FAIL_STEP, t, h, flags[ROWS]
     _export_k1(K, k1)
-    return DONE, t, h, nrec
+    return DONE, t, h, flags[ROWS]
 
+
+
+@nb.njit(cache=True)
+def stage_propagators(m, CC, h, Ef, Eb, n_stages):
+    """``exp(c_s h L)`` into ``Ef`` and ``exp(-c_s h L)`` into ``Eb`` at row ``s * N + k`` for the
+    stages ``s = 1 .. n_stages - 1`` (nodes ``CC``) and modes ``k``; a node equal to the one before
+    (DOPRI5's stages 6 and 7, both at c = 1) copies its rows, and so does a mode of the second
+    plane with the stiffness and damping of its twin in the first."""
+    N = m.stiffness.shape[0]
+    half = N // 2
+    for s in range(1, n_stages):
+        for k in range(N):
+            r = s * N + k
+            same_node = s > 1 and CC[s] == CC[s - 1]
+            # the y-plane modes repeat the x-plane's (an axisymmetric rotor): same propagator
+            twin = (k >= half and m.stiffness[k] == m.stiffness[k - half]
+                    and m.damping[k] == m.damping[k - half])
+            if same_node or twin:
+                src = r - N if same_node else r - half
+                for q in range(4):
+                    Ef[r, q] = Ef[src, q]
+                    Eb[r, q] = Eb[src, q]
+                continue
+            propagator(m.stiffness[k], m.damping[k], CC[s] * h, Ef, r)
+            # exp(-tau L) = exp(tau L)^-1, det exp(tau L) = exp(-d tau)
+            inv_det = math.exp(m.damping[k] * CC[s] * h)
+            Eb[r, 0] = Ef[r, 3] * inv_det
+            Eb[r, 1] = -Ef[r, 1] * inv_det
+            Eb[r, 2] = -Ef[r, 2] * inv_det
+            Eb[r, 3] = Ef[r, 0] * inv_det
 
 
 @nb.njit(cache=True)

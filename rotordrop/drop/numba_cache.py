@@ -32,7 +32,7 @@ __all__ = ["SOURCES", "sources_digest", "ensure_fresh"]
 _PKG = Path(__file__).resolve().parent.parent
 #: every file whose code ends up inside a compiled drop kernel (relative to the package)
 SOURCES = ("contact.py", "bearing.py", "thrust.py", "drop/layout.py", "drop/kernel.py", "drop/lawson.py",
-           "drop/lagged.py")
+           "drop/lagged.py", "drop/recording.py", "drop/imex.py")
 STAMP_NAME = "rotordrop_kernel_sources.sha256"
 
 

@@ -98,16 +98,20 @@ def integrate_history(case, model, progress=False, chunks=1) -> tuple:
     k1 = np.zeros(n)
     aux1 = np.zeros(N_AUX)
     args = (model.params, model.modal, race_guess)
-    lawson_run = case.integrator == "lawson"
-    if lawson_run:
-        from . import lawson
+    split_run = case.integrator in ("lawson", "imex")      # the modes carried exactly
+    if split_run:
         kernel.rhs_split(0.0, y, *args, k1, aux1, False)
         h_max = lawson_step_limit(model, case.omega0_rad_s)
         peak = np.zeros(2)
     else:
         kernel.rhs(0.0, y, *args, k1, aux1)
         h_max = stable_step_limit(model, case.omega0_rad_s)
-    A, C, E = kernel.tableau()
+    if case.integrator == "imex":
+        from . import imex
+        tableau = imex.ark436_tableau()
+    else:
+        from . import lawson
+        tableau = kernel.tableau()
     stats = np.zeros(4)
     ts, ys, auxs = [np.array([0.0])], [y[None, :].copy()], [aux1[None, :].copy()]
     rec_t = np.empty(BUFFER_ROWS)
@@ -127,14 +131,18 @@ def integrate_history(case, model, progress=False, chunks=1) -> tuple:
     try:
         for t_stop in edges:
             while t < t_stop:
-                if lawson_run:
+                if case.integrator == "imex":
+                    code, t_new, h, nrec = imex.integrate_imex(
+                        y, t, t_stop, h, case.rtol, model.atol, *args, k1, aux1, rec_t, rec_y, rec_aux, stats,
+                        H_MIN_S, h_max, *tableau, model.phi_amb, case.record_every, peak)
+                elif split_run:
                     code, t_new, h, nrec = lawson.integrate_lawson(
                         y, t, t_stop, h, case.rtol, model.atol, *args, k1, aux1, rec_t, rec_y, rec_aux, stats,
-                        H_MIN_S, h_max, A, C, E, model.phi_amb, case.record_every, peak)
+                        H_MIN_S, h_max, *tableau, model.phi_amb, case.record_every, peak)
                 else:
                     code, t_new, h, nrec = kernel.integrate(
                         y, t, t_stop, h, case.rtol, model.atol, *args, k1, aux1, rec_t, rec_y, rec_aux, stats,
-                        H_MIN_S, h_max, A, C, E, model.phi_amb)
+                        H_MIN_S, h_max, *tableau, model.phi_amb)
                 ts.append(rec_t[:nrec].copy())
                 ys.append(rec_y[:nrec].copy())
                 auxs.append(rec_aux[:nrec].copy())

@@ -12,19 +12,23 @@ inner-race spin states, and sets them beside the closed form of the friction law
 
 (race spin ``J_i omega_i' = R_i mu(v) F_n``, slip speed ``v = ... - R_i omega_i``, Eqs. 9-13).
 In a rolling drop that rate is ~6e3-1.5e4 1/s; in dry-friction whirl, at kN contact forces, 1e5-3e5
-1/s, and it alone holds an explicit step near 10-20 us while the rest of the system would allow
-~250 us. A Lawson factor ``exp(-lambda h)`` on the race spin does not lift that limit: the
-integrating factor is not stiffly accurate, so for ``lambda h >> 1`` it weights the (large,
-balanced) remainder ``lambda omega_eq`` by the tableau's ``b_6`` instead of returning the
-quasi-static spin ``omega_eq``; what does is an implicit or exponential (phi-function) treatment
-of those two states (docs/speed.md).
+1/s, and it holds the Lawson step at its explicit limit, 10-20 us, while the remainder without
+the two race-spin states would be stable to ~250 us. A Lawson factor ``exp(-lambda h)`` on the
+race spin does not lift that limit (the integrating factor is not stiffly accurate: for
+``lambda h >> 1`` it weights the large, balanced remainder ``lambda omega_eq`` by the tableau's
+``b_6`` instead of returning the quasi-static spin); an implicit treatment does (``drop.imex``:
+~46 us steps in the bench's whirl case at rtol 5e-6, where accuracy then sets the step).
+
+What these eigenvalues do not show: ``dN/dy`` has zero modal-displacement rows, so the contact
+stiffness acting on the carried modes is invisible here; with the modes exact it bounds the
+Lawson step only through accuracy (the reference drop's ~80 us steps are set by the error
+estimate of the modal velocities, not by stability).
 """
 from __future__ import annotations
 
 import numpy as np
 
-from ..contact import friction_coefficient_slope
-from . import kernel
+from . import imex, kernel
 from .layout import A_FN, A_VSLIP, AUX_PER_BEARING, N_AUX, offsets
 
 __all__ = ["DOPRI5_STABILITY_RADIUS", "remainder_jacobian", "stick_band_rate", "step_limits"]
@@ -76,9 +80,7 @@ def stick_band_rate(params, fn_N: float, v_slip_m_s: float) -> float:
     >>> stick_band_rate(p, 3000.0, 0.0) / stick_band_rate(p, 1000.0, 0.0)   # linear in F_n
     3.0
     """
-    slope = friction_coefficient_slope(v_slip_m_s, params.mu_kinetic, params.mu_static,
-                                       params.slip_velocity_reg_m_s)
-    return params.race_bore_radius_m ** 2 * fn_N * slope / params.race_inertia_kg_m2
+    return float(imex.stick_band_rate(params, float(fn_N), float(v_slip_m_s)))
 
 
 def step_limits(model, t: float, y: np.ndarray) -> dict:

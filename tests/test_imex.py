@@ -1,0 +1,142 @@
+"""The Lawson-IMEX integrator (``drop.imex``, ``integrator="imex"``): its tableau, the implicit
+race spin, and its runs against a tight explicit DOPRI5 reference.
+
+Numbers behind these bounds (one run): whirl case (mu_k 0.3, 1 s): 21 468 steps at the default
+(rtol 5e-6, atol 5e-11 m), energy residual 0.036 J, against 61 773 steps and 0.041 J (DOPRI5,
+rtol 1e-5); 0.3 s at drop phases 0, 1, 4: 7 464 / 6 623 / 7 179 steps against 23 128 / 20 046 /
+22 509, residuals 0.036 / 0.006 / 0.014 J against 0.023 / 0.006 / 0.007 J.
+"""
+from fractions import Fraction as Fr
+from itertools import product
+
+import numpy as np
+import pytest
+
+from rotordrop.drop import DropCase, classify, simulate
+from rotordrop.drop.diagnostics import first_impact, rolling_time, speed_loss
+from rotordrop.drop.imex import ark436_tableau
+
+T = 0.3
+
+
+def _order_conditions(A, c, b, order):
+    """Residuals of the classical Runge-Kutta order conditions up to ``order`` (exact arithmetic)."""
+    s = len(b)
+    Ac = [sum(A[i][j] * c[j] for j in range(s)) for i in range(s)]
+    Ac2 = [sum(A[i][j] * c[j] ** 2 for j in range(s)) for i in range(s)]
+    AAc = [sum(A[i][j] * Ac[j] for j in range(s)) for i in range(s)]
+    dot = lambda u, v: sum(x * y for x, y in zip(u, v))      # noqa: E731
+    res = [sum(b) - 1]
+    if order >= 2:
+        res += [dot(b, c) - Fr(1, 2)]
+    if order >= 3:
+        res += [dot(b, [x * x for x in c]) - Fr(1, 3), dot(b, Ac) - Fr(1, 6)]
+    if order >= 4:
+        res += [dot(b, [x ** 3 for x in c]) - Fr(1, 4), dot(b, [x * y for x, y in zip(c, Ac)]) - Fr(1, 8),
+                dot(b, Ac2) - Fr(1, 12), dot(b, AAc) - Fr(1, 24)]
+    return res
+
+
+def test_ark_tableau_has_order_4_with_a_third_order_embedding_in_both_halves():
+    # the published coefficients are rationals approximating the exact ones to ~1e-26 (exact here:
+    # the residuals are computed in Fractions)
+    AE, AI, c, b, bh = ark436_tableau(exact=True)
+    for A in (AE, AI):
+        assert all(abs(r) < 1e-20 for r in _order_conditions(A, c, b, 4))
+        assert all(abs(r) < 1e-20 for r in _order_conditions(A, c, bh, 3))
+        assert max(abs(r) for r in _order_conditions(A, c, bh, 4)) > 1e-4    # the embedding is one order lower
+    # the coupling conditions of an additive pair to third order: b^T AE c = b^T AI c = 1/6
+    s = len(b)
+    for A1, A2 in product((AE, AI), repeat=2):
+        v = sum(b[i] * A1[i][j] * sum(A2[j][k] for k in range(s)) for i in range(s) for j in range(s))
+        assert abs(v - Fr(1, 6)) < 1e-20
+    # L-stable ESDIRK: R(z) -> b^T (I - z AI)^-1 1 -> 0 as z -> -inf (stiffly accurate, AI invertible
+    # on the implicit stages): the last implicit row is the solution
+    assert AI[-1] == b and all(AI[i][i] == Fr(1, 4) for i in range(1, s)) and AI[0][0] == 0
+
+
+def _race_spin_step(lam, y0, target, split, h=0.2):
+    """One ARK step on the stick band y' = -lambda (y - target(t)) as ``integrate_imex`` takes it:
+    the implicit part -lambda (y - target) ("surface", the integrator's) or -lambda y ("plain", the
+    balance lambda * target left explicit), the rest explicit."""
+    AE, AI, c, b, bh = ark436_tableau()
+    KE, KI = np.zeros(6), np.zeros(6)
+    for s in range(6):
+        rhs = y0 + h * (AE[s, :s] @ KE[:s] + AI[s, :s] @ KI[:s])
+        g = h * AI[s, s] * lam
+        ref = target(c[s] * h) if split == "surface" else 0.0
+        y = (rhs + g * ref) / (1.0 + g)
+        KI[s] = -lam * (y - ref)
+        KE[s] = -lam * (y - target(c[s] * h)) - KI[s]
+    return y0 + h * b @ (KE + KI)
+
+
+@pytest.mark.parametrize("lam_h", [0.2, 20.0, 200.0, 2000.0])
+def test_implicit_race_spin_follows_a_moving_surface_speed_at_any_stiffness(lam_h):
+    # the shaft's surface speed moves (target 1 + sin 3t); the exact race spin from a stiff solver
+    from scipy.integrate import solve_ivp
+    h, lam = 0.2, lam_h / 0.2
+    target = lambda t: 1.0 + np.sin(3.0 * t)      # noqa: E731
+    exact = solve_ivp(lambda t, y: -lam * (y - target(t)), (0.0, h), [1.0], method="Radau",
+                      rtol=1e-12, atol=1e-14).y[0, -1]
+    surface = abs(_race_spin_step(lam, 1.0, target, "surface") - exact)
+    plain = abs(_race_spin_step(lam, 1.0, target, "plain") - exact)
+    # one step of 0.2 (0.6 rad of the target's phase): 3e-7 .. 5e-3 with the stick band implicit
+    # relative to the surface speed, while leaving the balance explicit loses the stiff limit
+    # (0.03-0.4 at lambda h >= 200)
+    assert surface < 6e-3
+    if lam_h >= 20.0:
+        assert surface < 0.1 * plain
+    if lam_h >= 2000.0:
+        assert surface < 1e-4 and plain > 0.1
+
+
+@pytest.fixture(scope="module")
+def runs():
+    tight = simulate(DropCase(t_end_s=T, integrator="dopri5", rtol=1e-7, atol_m=1e-12))
+    return tight, simulate(DropCase(t_end_s=T, integrator="imex"))
+
+
+def test_imex_converges_to_the_tight_first_impact_rolling_and_speed_loss(runs):
+    tight, imex = runs
+    assert imex.meta["case"]["integrator"] == "imex"
+    for ref, new in zip(first_impact(tight), first_impact(imex)):
+        # the first contact sample ends the step in which the tight run touches down
+        k = int(np.searchsorted(imex.t, new.start_s))
+        assert imex.t[k - 1] - 1e-6 <= ref.start_s <= new.start_s + 1e-6
+        assert new.peak_N == pytest.approx(ref.peak_N, rel=0.01)
+    assert speed_loss(imex).loss_rad_s == pytest.approx(speed_loss(tight).loss_rad_s, rel=0.01)
+
+
+def test_rolling_time_agrees_with_dopri5_within_the_spread_of_the_bouncing():
+    # when the bouncing settles into rolling is chaotic: rtol x (1 +- 1e-3) alone moves it by
+    # 0.234-0.240 / 0.275-0.284 s (DOPRI5) and 0.220-0.236 / 0.263-0.293 s (IMEX, larger steps);
+    # so compare the means over such perturbations
+    def mean_rolling(integrator, rtol):
+        return np.mean([rolling_time(simulate(DropCase(t_end_s=T, integrator=integrator, rtol=rtol * (1 + e))))
+                        for e in (-1e-3, -1e-6, 1e-6, 1e-3)], axis=0)
+    imex, dopri = mean_rolling("imex", 5e-6), mean_rolling("dopri5", 1e-5)
+    assert np.all(np.abs(imex - dopri) < 0.012)
+
+
+@pytest.mark.parametrize("phase", [0.0, 1.0, 4.0])
+def test_whirl_with_fewer_steps_same_labels_and_closing_energy(phase):
+    c = DropCase(t_end_s=T, mu_kinetic=0.3, drop_phase_rad=phase, integrator="imex")
+    imex, dopri = simulate(c), simulate(c.replace(integrator="dopri5"))
+    new, old = classify(imex), classify(dopri)
+    assert new.label == old.label == ("backward_whirl", "backward_whirl")
+    assert np.allclose(new.whirl_speed_ratio, old.whirl_speed_ratio, atol=0.01)
+    # the race spin's stick band no longer holds the step: at most half DOPRI5's steps
+    assert imex.stats["steps"] < 0.5 * dopri.stats["steps"]
+    # and the energy budget closes about as well (0.5-1.9x DOPRI5's residual in these runs), to a
+    # small fraction of the work the friction dissipates
+    res = [float(np.max(np.abs(r.energy["total"] - r.energy["total"][0]))) for r in (imex, dopri)]
+    assert res[0] <= 2.5 * res[1]
+    assert res[0] < 1e-3 * imex.energy["dissipated_friction"][-1]
+
+
+def test_imex_thins_its_record_like_lawson():
+    full = simulate(DropCase(t_end_s=0.05, integrator="imex"))
+    thin = simulate(DropCase(t_end_s=0.05, integrator="imex", record_every=20))
+    assert thin.t.size < 0.5 * full.t.size and thin.t[-1] == full.t[-1]
+    assert np.array_equal(thin.impact_peaks(), full.impact_peaks())
