@@ -1,8 +1,10 @@
 """Reading a recorded drop: impacts, contact events, rolling, spin-down and the whirl regime.
 
-Every function takes a :class:`~rotordrop.drop.result.DropResult` and only reads it. The samples
-are the integrator's accepted adaptive steps (about 1-50 us), so they are unequally spaced: time
-averages and time fractions here are trapezoid integrals over ``t``, never plain sample means.
+Every function takes a :class:`~rotordrop.drop.result.DropResult` (or anything with its arrays,
+such as :func:`synthetic_result`), named ``result``, and only reads it; a function of one TDB
+takes ``b``, the TDB index: 0 (TDB1, front) or 1 (TDB2, rear). The samples are the integrator's
+accepted adaptive steps (about 1-50 us), so they are unequally spaced: time averages and time
+fractions here are trapezoid integrals over ``t``, never plain sample means.
 
 The regime of a TDB (:func:`classify`) is read from the **orbit**, the shaft centre relative to
 the outer race, ``displacement_m[:, b] - outer_race_m[:, b]``, over the last half of the run:
@@ -40,7 +42,9 @@ __all__ = ["LABELS", "WHIRL_RATIO_MIN", "WHIRL_REVOLUTIONS_MIN", "WHIRL_CONTACT_
            "ROLLING_CONTACT_FRACTION_MIN", "ROLLING_SLIP_TOL_M_S", "Classification", "ContactEvent",
            "SpeedLoss", "classify", "whirl_indicators", "impact_peak", "contact_events",
            "first_impact", "rolling_time", "speed_loss", "summary_row", "synthetic_result",
-           "smoothed_impact_peak", "RING_SMOOTHING_S", "whirl_history"]
+           "smoothed_impact_peak", "RING_SMOOTHING_S", "whirl_history", "per_tdb", "first_impact_peaks",
+           "impact_peak_error", "surface_speed_ratio", "race_catch_up_time", "race_offset_rate",
+           "time_force_exceeds"]
 
 LABELS = ("no_contact", "bouncing", "rolling", "forward_whirl", "backward_whirl")
 
@@ -142,13 +146,8 @@ def _time_fraction(t: np.ndarray, indicator: np.ndarray) -> float:
 
 
 def whirl_indicators(result, b: int) -> dict:
-    """Whirl indicators of TDB ``b`` over the last half of the run (the basis of :func:`classify`).
-
-    Parameters
-    ----------
-    result : DropResult
-    b : int
-        TDB index, 0 (TDB1) or 1 (TDB2).
+    """Whirl indicators of TDB ``b`` over the last half of the run (the basis of :func:`classify`);
+    ``result`` and ``b`` as in the module docstring.
 
     Returns
     -------
@@ -294,13 +293,8 @@ def smoothed_impact_peak(result, window_s: float = IMPACT_WINDOW_S, width_s: flo
 
 
 def contact_events(result, b: int) -> tuple:
-    """The contact events of TDB ``b``: contiguous runs of samples with contact force > 0.
-
-    Parameters
-    ----------
-    result : DropResult
-    b : int
-        TDB index, 0 (TDB1) or 1 (TDB2).
+    """The contact events of TDB ``b`` of ``result`` (module docstring): contiguous runs of
+    samples with contact force > 0.
 
     Returns
     -------
@@ -401,6 +395,109 @@ def rolling_time(result, slip_tol_m_s: float | None = None) -> tuple:
         else:
             out.append(float(t[above[-1] + 1]))
     return tuple(out)
+
+
+def per_tdb(values: dict, pattern: str) -> np.ndarray:
+    """The TDB1 and TDB2 entries of a dict keyed per TDB, e.g. ``DropResult.peaks()``.
+
+    ``pattern`` holds ``{}`` where the key has the TDB tag ("TDB1", "TDB2").
+
+    >>> per_tdb({"max_y_TDB1_m": 1.1e-4, "max_y_TDB2_m": 1.2e-4, "other": 0.0}, "max_y_{}_m")
+    array([0.00011, 0.00012])
+    """
+    return np.array([values[pattern.format(f"TDB{b + 1}")] for b in range(2)], dtype=float)
+
+
+def first_impact_peaks(result) -> np.ndarray:
+    """Peak force of the first contact event of each TDB [N], shape (2,); NaN where a TDB never
+    touched (:func:`first_impact`).
+
+    >>> t = np.arange(8) * 1e-3
+    >>> f = np.column_stack([[0, 0, 4, 8, 4, 0, 9, 0.0], np.zeros(8)])
+    >>> first_impact_peaks(synthetic_result(t, np.zeros((8, 2)), f, 0.0))    # the later 9 N is not the first
+    array([ 8., nan])
+    """
+    return np.array([np.nan if e is None else e.peak_N for e in first_impact(result)])
+
+
+def impact_peak_error(result, reference, window_s: float = IMPACT_WINDOW_S) -> float:
+    """Largest relative difference over both TDBs between the impact peaks
+    (:func:`impact_peak` over ``window_s``) of ``result`` and of ``reference`` (a tighter run).
+
+    >>> t = np.linspace(0.0, 0.1, 201)
+    >>> f = np.where(t <= 2.7e-3, 1e3 * np.sin(np.pi * t / 2.7e-3), 0.0)
+    >>> r = synthetic_result(t, np.zeros((t.size, 2)), f, 1885.0)
+    >>> ref = synthetic_result(t, np.zeros((t.size, 2)), np.column_stack([f, 1.02 * f]), 1885.0)
+    >>> round(impact_peak_error(r, ref), 4), impact_peak_error(r, r)
+    (0.0196, 0.0)
+    """
+    ours, tight = impact_peak(result, window_s), impact_peak(reference, window_s)
+    return float(np.max(np.abs(ours / tight - 1)))
+
+
+def surface_speed_ratio(result, shaft_radius_m: float, race_radius_m: float) -> np.ndarray:
+    """Race surface speed over shaft surface speed, ``omega_i R_i / (omega R_s)``, shape (n, 2):
+    1 when the inner race rolls with the shaft without slip, 0 for a race at rest.
+
+    >>> t = np.linspace(0.0, 0.1, 3)
+    >>> r = synthetic_result(t, np.zeros((3, 2)), 0.0, 1000.0, race_speed_rad_s=[[0.0, 0.0], [400.0, 500.0], [800.0, 800.0]])
+    >>> surface_speed_ratio(r, 0.03, 0.0375)[-1]
+    array([1., 1.])
+    """
+    race = np.asarray(result.race_speed_rad_s, dtype=float) * race_radius_m
+    return race / (np.asarray(result.rotor_speed_rad_s, dtype=float)[:, None] * shaft_radius_m)
+
+
+def race_catch_up_time(result, shaft_radius_m: float, race_radius_m: float, fraction: float = 0.99) -> tuple:
+    """Per TDB, the first sample time at which the race surface speed reaches ``fraction`` of the
+    shaft's (:func:`surface_speed_ratio`); None if it never does.
+
+    Where :func:`rolling_time` asks when the slip stays inside the friction's stick band, this asks
+    when the race has (nearly) caught up with the shaft, the spin-up time.
+
+    >>> t = np.linspace(0.0, 0.3, 3001)
+    >>> race = np.column_stack([1000.0 * (1 - np.exp(-t / 0.02)), np.zeros(t.size)])
+    >>> up, never = race_catch_up_time(synthetic_result(t, np.zeros((t.size, 2)), 0.0, 1000.0,
+    ...                                                 race_speed_rad_s=race), 1.0, 1.0)
+    >>> round(up, 4), round(0.02 * math.log(100), 4), never           # 99 % after 0.02 s x ln 100
+    (0.0922, 0.0921, None)
+    """
+    fraction = _check_positive("fraction", fraction)
+    t = np.asarray(result.t, dtype=float)
+    race = np.asarray(result.race_speed_rad_s, dtype=float) * race_radius_m
+    reached = race >= fraction * np.asarray(result.rotor_speed_rad_s, dtype=float)[:, None] * shaft_radius_m
+    return tuple(float(t[np.argmax(reached[:, b])]) if reached[:, b].any() else None for b in range(2))
+
+
+def race_offset_rate(result, after_s: float | None = None) -> float:
+    """Largest rate of change of a component of the inner race's offset ``race_offset_m`` [m/s]
+    (``np.gradient`` over the recorded steps), over the whole run or for ``t > after_s``.
+
+    The kernel takes the quasi-static race's translational velocity as the outer race's, so this
+    is the speed the slip velocity leaves out.
+
+    >>> t = np.linspace(0.0, 1.0, 101)
+    >>> off = np.zeros((t.size, 2, 2)); off[:, 0, 1] = -2e-6 * t; off[t > 0.5, 1, 0] = 1e-6
+    >>> r = synthetic_result(t, np.zeros((t.size, 2)), 0.0, 0.0, race_offset_m=off)
+    >>> round(race_offset_rate(r), 9), round(race_offset_rate(r, after_s=0.6), 9)    # the 1 um step at 0.5 s
+    (5e-05, 2e-06)
+    """
+    t = np.asarray(result.t, dtype=float)
+    rate = np.abs(np.gradient(np.asarray(result.race_offset_m, dtype=float), t, axis=0))
+    return float(rate.max() if after_s is None else rate[t > after_s].max())
+
+
+def time_force_exceeds(result, force_N: float):
+    """The first sample time at which the contact force at either TDB exceeds ``force_N`` [s], or
+    None if it never does.
+
+    >>> t = np.arange(5) * 1e-3
+    >>> r = synthetic_result(t, np.zeros((5, 2)), np.column_stack([[0, 5, 20, 8, 0.0], [0, 0, 0, 30, 0.0]]), 0.0)
+    >>> time_force_exceeds(r, 10.0), time_force_exceeds(r, 25.0), time_force_exceeds(r, 50.0)
+    (0.002, 0.003, None)
+    """
+    above = np.asarray(result.contact_force_N, dtype=float).max(axis=1) > force_N
+    return float(np.asarray(result.t)[np.argmax(above)]) if above.any() else None
 
 
 def speed_loss(result) -> SpeedLoss:
