@@ -68,6 +68,27 @@ def figure_path(name: str | None = None) -> Path:
     return FIGURE_DIR if name is None else FIGURE_DIR / name
 
 
+def save_figure(fig, name: str, title: str | None = None, dpi: int = 120) -> Path:
+    """Save a chapter's figure as ``figures/name`` (:func:`figure_path`) and return the path:
+    ``title`` as the figure's suptitle, then ``tight_layout``, then ``savefig`` at ``dpi``.
+
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = plt.subplots()
+    >>> p = save_figure(fig, "_doctest_save_figure.png", title="a test")
+    >>> fig.get_suptitle(), p.stat().st_size > 0, p.parent == FIGURE_DIR
+    ('a test', True, True)
+    >>> p.unlink(); plt.close(fig)
+    """
+    if title is not None:
+        fig.suptitle(title)
+    fig.tight_layout()
+    path = figure_path(name)
+    fig.savefig(path, dpi=dpi)
+    return path
+
+
 def chapter_status(modules: str, notebooks_: str) -> str:
     """"done" if every ``rotordrop`` module named in ``modules`` imports and every notebook named in
     ``notebooks_`` exists, else "to come" (the status column of the book's paper-to-module map).

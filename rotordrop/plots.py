@@ -358,6 +358,79 @@ def divergence_from(reference, runs, t_end_s, ax=None, bearing=0, every=50):
     return ax
 
 
+def tolerance_divergence(reference, runs, t_end_s, window_s=None, ax=None, reference_label="rtol 1e-7"):
+    """Convergence panel: :func:`divergence_from` ``reference`` (the tightest run) at TDB1 for
+    ``runs`` {rtol: DropResult}, labelled by rtol, with the short impact window ``window_s`` marked.
+
+    >>> from rotordrop.drop.diagnostics import synthetic_result
+    >>> t = np.linspace(0, 0.1, 101)
+    >>> runs = {rt: synthetic_result(t, np.column_stack([0 * t, -rt * t]), 0.0, 0.0) for rt in (1e-4, 1e-5)}
+    >>> ax = tolerance_divergence(synthetic_result(t, np.zeros((101, 2)), 0.0, 0.0), runs, 0.1, 0.03)
+    >>> [l.get_label() for l in ax.get_lines()[:2]], float(ax.get_lines()[0].get_ydata().max()) <= 1e-5
+    (['rtol 1e-04', 'rtol 1e-05'], True)
+    """
+    ax = divergence_from(reference, {f"rtol {rt:.0e}": r for rt, r in runs.items()}, t_end_s, ax=ax)
+    if window_s is not None:
+        ax.axvline(window_s, color="k", ls=":", lw=0.8)
+    ax.set_ylabel(f"|y − y({reference_label})| at TDB1 [m]")
+    ax.set_title("chaotic bouncing: runs part after ~0.04 s\n(floor ~1e-7 m: linear interpolation)")
+    ax.legend(fontsize=8)
+    return ax
+
+
+def mode_count_forces(runs, t_end_s, default_modes=None, ax=None):
+    """Convergence panel: first-impact peak and peak over the run per TDB against the number of
+    modes per plane, ``runs`` {n_modes: DropResult} (each ``t_end_s`` long); the default marked.
+
+    >>> from rotordrop.drop.diagnostics import synthetic_result
+    >>> t = np.linspace(0, 0.01, 11)
+    >>> runs = {n: synthetic_result(t, np.zeros((11, 2)), 100.0 * n * np.sin(np.pi * t / 0.01), 0.0) for n in (2, 4)}
+    >>> ax = mode_count_forces(runs, 0.01, default_modes=4)
+    >>> np.round(ax.get_lines()[0].get_ydata(), 6).tolist(), len(ax.get_lines())   # 2 curves per TDB, the default
+    ([200.0, 400.0], 5)
+    """
+    from .drop.diagnostics import first_impact_peaks, per_tdb
+    ax = _ax(ax)
+    ns = np.array(list(runs))
+    first = np.array([first_impact_peaks(runs[n]) for n in ns])
+    peak = np.array([per_tdb(runs[n].peaks(), "peak_Fc_{}_N") for n in ns])
+    for k in range(2):
+        ax.plot(ns, first[:, k], "o-", color=f"C{k}", label=f"first impact TDB{k + 1}")
+        ax.plot(ns, peak[:, k], "x--", color=f"C{k}", label=f"peak over {t_end_s} s TDB{k + 1}")
+    if default_modes is not None:
+        ax.axvline(default_modes, color="k", ls=":", lw=0.8)
+    ax.set_xlabel("modes per plane")
+    ax.set_ylabel("contact force [N]")
+    ax.set_title("mode count")
+    ax.legend(fontsize=8)
+    return ax
+
+
+def stick_band_cost(runs, t_end_s, default_m_s=None, ax=None):
+    """Convergence panel: accepted and rejected steps (``result.stats``) against the friction stick
+    band ``v_reg``, log-log, ``runs`` {v_reg: DropResult} (each ``t_end_s`` long); the default marked.
+
+    >>> from rotordrop.drop.diagnostics import synthetic_result
+    >>> t = np.linspace(0, 0.4, 5)
+    >>> runs = {v: synthetic_result(t, np.zeros((5, 2)), 0.0, 0.0, stats={"steps": n, "rejected": 0})
+    ...         for v, n in ((0.05, 100), (0.003, 300))}
+    >>> ax = stick_band_cost(runs, 0.4, default_m_s=0.05)
+    >>> ax.get_lines()[0].get_ydata().tolist(), ax.get_lines()[1].get_ydata().tolist()   # rejected + 1 on a log axis
+    ([100, 300], [1, 1])
+    """
+    ax = _ax(ax)
+    vs = np.array(list(runs))
+    ax.loglog(vs, [runs[v].stats["steps"] for v in vs], "o-", label="accepted steps")
+    ax.loglog(vs, [runs[v].stats["rejected"] + 1 for v in vs], "x--", label="rejected steps + 1")
+    if default_m_s is not None:
+        ax.axvline(default_m_s, color="k", ls=":", lw=0.8)
+    ax.set_xlabel("stick band $v_{reg}$ [m/s]")
+    ax.set_ylabel(f"steps for {t_end_s} s")
+    ax.set_title("cost of the friction regularisation")
+    ax.legend(fontsize=8)
+    return ax
+
+
 def whirl_angle_and_contact(hist, fig=None):
     """Two panels from ``drop.diagnostics.whirl_history``: the unwrapped orbit angle from first
     contact, and the contact fraction per window."""

@@ -10,9 +10,9 @@ from .diagnostics import (Classification, ContactEvent, SpeedLoss, classify, con
                           first_impact, impact_peak, rolling_time, speed_loss, summary_row,
                           whirl_indicators)
 from .result import DropResult, SimulationError
-from .simulate import simulate, simulate_timed
+from .simulate import simulate, simulate_each, simulate_timed
 
 __all__ = ["DropCase", "DropResult", "SimulationError", "simulate", "load_case",
            "classify", "Classification", "whirl_indicators", "impact_peak", "contact_events",
            "ContactEvent", "first_impact", "rolling_time", "speed_loss", "SpeedLoss", "summary_row",
-           "simulate_timed"]
+           "simulate_timed", "simulate_each"]

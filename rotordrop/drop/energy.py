@@ -2,6 +2,8 @@
 gravity potential, and the work dissipated by friction and damping.
 
 With friction, damping and unbalance switched off the total is conserved; the test suite checks it.
+``energy_budget`` computes the terms from the states (``DropResult.energy`` holds them);
+``budget_terms``, ``budget_residual`` and ``spin_exchange`` read a recorded drop's balance.
 """
 from __future__ import annotations
 
@@ -124,3 +126,79 @@ def energy_budget(model, y: np.ndarray, aux: np.ndarray, t: np.ndarray) -> dict:
                     - out["work_unbalance"] - out["work_thrust"] - out["friction_on_race_translation"])
     out["lateral_mechanical"] = sum(stored.values()) - spin
     return out
+
+
+def budget_terms(energy: dict) -> tuple:
+    """The energy budget of a drop as ``(sources, sinks)``, two {label: array [J]} dicts to plot.
+
+    ``sources`` is what does work on the lateral and axial motion: the gravity potential released,
+    the impeller thrust's work and the unbalance's; ``sinks`` is where it is: kinetic, rotor strain,
+    contact + ball-set strain, damping, the friction on the quasi-static race's translation, and
+    the residual ``total - total[0]`` (the integration error). ``energy`` is ``DropResult.energy``.
+
+    >>> n = np.zeros(3)
+    >>> E = dict(gravity_potential=-np.array([0.0, 1.0, 2.0]), work_thrust=n, work_unbalance=n, kinetic=n,
+    ...          rotor_strain=n, contact_strain=n, ball_strain=n, dissipated_damping=n,
+    ...          friction_on_race_translation=n, total=np.array([5.0, 5.0, 5.5]))
+    >>> sources, sinks = budget_terms(E)
+    >>> sources["gravity potential released"].tolist(), sinks["budget residual (integration error)"].tolist()
+    ([0.0, 1.0, 2.0], [0.0, 0.0, 0.5])
+    """
+    E = energy
+    sources = {"gravity potential released": -E["gravity_potential"],
+               "axial thrust work (rotor pushed onto the face)": E["work_thrust"],
+               "unbalance work": E["work_unbalance"]}
+    sinks = {"kinetic (lateral + axial)": E["kinetic"],
+             "rotor strain": E["rotor_strain"], "contact + ball-set strain": E["contact_strain"] + E["ball_strain"],
+             "dissipated by damping (modal + axial face)": E["dissipated_damping"],
+             "friction on the quasi-static race's translation": E["friction_on_race_translation"],
+             "budget residual (integration error)": E["total"] - E["total"][0]}
+    return sources, sinks
+
+
+def budget_residual(energy: dict) -> float:
+    """Largest drift of the budget's ``total`` from its initial value over the run [J]: the
+    integration error of the energy balance (``energy`` is ``DropResult.energy``).
+
+    >>> budget_residual({"total": np.array([2.0, 2.001, 1.997, 2.0])}) < 3.1e-3
+    True
+    """
+    total = np.asarray(energy["total"], dtype=float)
+    return float(np.max(np.abs(total - total[0])))
+
+
+def spin_exchange(result, polar_inertia_kg_m2: float, race_inertia_kg_m2: float,
+                  shaft_radius_m: float, race_radius_m: float) -> dict:
+    """What friction passes from the rotor's spin to the inner races' spin over a recorded drop.
+
+    Returns
+    -------
+    dict
+        ``rotor_lost_J`` (n,): spin energy the rotor has lost, ``J_p (omega_0^2 - omega^2) / 2``;
+        ``races_J`` (n,): spin energy of both races, ``J_i sum_b omega_i,b^2 / 2``;
+        ``rotor_impulse_N_s`` and ``races_impulse_N_s`` at the end of the run: the tangential
+        friction impulse at the contacts from the rotor's side, ``J_p (omega_0 - omega) / R_s``,
+        and from the races', ``J_i sum_b omega_i,b / R_i`` (equal: the same force acts on both).
+
+    Examples
+    --------
+    A race spun up from rest by a driver of nearly constant speed stores as much energy as
+    the friction dissipates, so the rotor loses twice what the race gains (here one race of
+    ``J_i = 1e-4`` driven to roll with a 3 cm shaft through R_i = 3.01 cm):
+
+    >>> from rotordrop.drop.diagnostics import synthetic_result
+    >>> w0, J_p, J_i, R_s, R_i = 1885.0, 0.05, 1e-4, 0.03, 0.0301
+    >>> wi = np.array([0.0, w0 * R_s / R_i])                        # at rest, then rolling
+    >>> dw = J_i * wi[-1] / R_i * R_s / J_p                            # the rotor's loss, same impulse
+    >>> r = synthetic_result([0.0, 1.0], np.zeros((2, 2)), 0.0, [w0, w0 - dw],
+    ...                      race_speed_rad_s=np.column_stack([wi, np.zeros(2)]))
+    >>> s = spin_exchange(r, J_p, J_i, R_s, R_i)
+    >>> round(s["races_impulse_N_s"] / s["rotor_impulse_N_s"], 12), round(float(s["rotor_lost_J"][-1] / s["races_J"][-1]), 2)
+    (1.0, 2.0)
+    """
+    w = np.asarray(result.rotor_speed_rad_s, dtype=float)
+    wi = np.asarray(result.race_speed_rad_s, dtype=float)
+    return {"rotor_lost_J": 0.5 * polar_inertia_kg_m2 * (w[0] ** 2 - w ** 2),
+            "races_J": 0.5 * race_inertia_kg_m2 * np.sum(wi ** 2, axis=1),
+            "rotor_impulse_N_s": float(polar_inertia_kg_m2 * (w[0] - w[-1]) / shaft_radius_m),
+            "races_impulse_N_s": float(race_inertia_kg_m2 * np.sum(wi[-1]) / race_radius_m)}

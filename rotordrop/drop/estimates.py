@@ -25,7 +25,8 @@ from ..units import rpm_to_rad_s
 from .energy import ball_set_potential_energy, contact_potential_energy
 
 __all__ = ["SeriesSpring", "static_loads", "series_spring", "impact_force_estimate",
-           "force_requirement", "method_scales", "STICK_BANDS_M_S"]
+           "force_requirement", "displacement_requirement", "method_scales", "STICK_BANDS_M_S",
+           "impact_speed", "fall_energy", "touchdown_time", "unbalance_force", "synchronous_whirl_force"]
 
 #: forces [N] of the tabulated series spring: 10 N to 30 MN, log-spaced (covers the paper's 1.8e7 N)
 SPRING_TABLE_N = np.logspace(1, 7.5, 260)
@@ -66,6 +67,76 @@ def static_loads(machine, rotor=None) -> tuple:
     rotor = Rotor.from_machine(machine) if rotor is None else rotor
     load = rotor.static_reactions(machine.rotor.tdb_nodes)
     return load, load / GRAVITY_M_S2
+
+
+def impact_speed(machine) -> float:
+    """Speed of a free fall across the air gap ``c`` from rest, ``sqrt(2 g c)`` [m/s].
+
+    >>> from rotordrop.params import load_machine
+    >>> round(impact_speed(load_machine()) * 1e3, 1)                 # mm/s, for c = 0.1 mm
+    44.3
+    """
+    return math.sqrt(2 * GRAVITY_M_S2 * machine.operation.air_gap_m)
+
+
+def fall_energy(machine, mass_kg=None):
+    """Kinetic energy ``m v^2 / 2`` (= ``m g c``) of a mass falling across the air gap at
+    :func:`impact_speed` [J]; ``mass_kg`` defaults to the whole rotor (array-like allowed, e.g. the
+    per-TDB mass shares of :func:`static_loads`).
+
+    >>> from rotordrop.params import load_machine
+    >>> m = load_machine()
+    >>> round(fall_energy(m) * 1e3, 1), bool(abs(fall_energy(m) / (32.0 * GRAVITY_M_S2 * 1e-4) - 1) < 1e-9)
+    (31.4, True)
+    """
+    mass = machine.rotor.mass_kg if mass_kg is None else np.asarray(mass_kg, dtype=float)
+    return 0.5 * mass * impact_speed(machine) ** 2
+
+
+def touchdown_time(machine) -> float:
+    """Time from release to the journals' touchdown [s], the geometric centre falling across the
+    gap ``c`` with the mass centre's circling speed ``e Omega_0`` upwards (unbalance along +x at
+    release, ``drop_phase_rad = 0``), the ``e sin(Omega_0 t)`` wobble dropped:
+    ``t = (e Omega_0 + sqrt((e Omega_0)^2 + 2 g c)) / g``.
+
+    >>> import dataclasses
+    >>> from rotordrop.params import load_machine
+    >>> m = load_machine()
+    >>> round(touchdown_time(m) * 1e3, 3)
+    4.763
+    >>> balanced = dataclasses.replace(m, operation=dataclasses.replace(m.operation, eccentricity_m=0.0))
+    >>> bool(abs(touchdown_time(balanced) - math.sqrt(2 * 1e-4 / GRAVITY_M_S2)) < 1e-15)    # free fall from rest
+    True
+    """
+    v_e = machine.operation.eccentricity_m * rpm_to_rad_s(machine.operation.speed_rpm)
+    return (v_e + math.sqrt(v_e ** 2 + 2 * GRAVITY_M_S2 * machine.operation.air_gap_m)) / GRAVITY_M_S2
+
+
+def unbalance_force(machine, mass_kg=None, speed_rpm=None):
+    """Rotating unbalance force ``m e omega^2`` [N] of the static unbalance ``e`` of ``machine``;
+    ``mass_kg`` defaults to the whole rotor, ``speed_rpm`` to the operating speed.
+
+    >>> from rotordrop.params import load_machine
+    >>> m = load_machine()
+    >>> round(unbalance_force(m)), round(unbalance_force(m, speed_rpm=9000.0) / unbalance_force(m), 12)
+    (142, 0.25)
+    """
+    mass = machine.rotor.mass_kg if mass_kg is None else np.asarray(mass_kg, dtype=float)
+    speed = machine.operation.speed_rpm if speed_rpm is None else speed_rpm
+    return mass * machine.operation.eccentricity_m * rpm_to_rad_s(speed) ** 2
+
+
+def synchronous_whirl_force(machine, mass_kg=None):
+    """Centripetal force ``m c omega^2`` [N] of a mass whirling synchronously around the whole
+    clearance ``c`` at the operating speed: the unbalance force with ``e`` replaced by ``c``.
+
+    >>> from rotordrop.params import load_machine
+    >>> m = load_machine()
+    >>> float(synchronous_whirl_force(m) / unbalance_force(m)) == m.operation.air_gap_m / m.operation.eccentricity_m
+    True
+    """
+    mass = machine.rotor.mass_kg if mass_kg is None else np.asarray(mass_kg, dtype=float)
+    return mass * machine.operation.air_gap_m * rpm_to_rad_s(machine.operation.speed_rpm) ** 2
 
 
 def _contact_args(machine):
@@ -144,6 +215,32 @@ def force_requirement(machine, force_N: float, spring=None) -> dict:
                            bearing.ball_set_stiffness_constant(b), b.radial_clearance_m)[1].max()
     return {"penetration_m": dc, "ball_deflection_m": db, "largest_ball_load_N": float(q),
             "energy_J": float(np.interp(force_N, s.force_N, s.energy_J))}
+
+
+def displacement_requirement(machine, y_m: float, spring=None) -> dict:
+    """What a largest shaft displacement ``y_m`` [m] (beyond the air gap) takes at one TDB.
+
+    Returns
+    -------
+    dict
+        ``force_N``: the force of the series spring (Eq. 5 contact and ball set) compressed by
+        ``y_m - c``; ``force_eq5_N``: the force of Eq. 5 alone at that penetration (a rigid ball
+        set); ``energy_J``: the strain energy stored in the series spring at ``force_N``
+        (interpolated on ``spring``).
+
+    >>> from rotordrop.params import load_machine
+    >>> m = load_machine()
+    >>> r = displacement_requirement(m, 0.159e-3)                  # the paper's rear maximum
+    >>> round(r["force_N"] / 1e3, 1), bool(r["force_eq5_N"] > 5 * r["force_N"])    # series is softer
+    (18.8, True)
+    >>> bool(abs(force_requirement(m, r["force_N"])["energy_J"] / r["energy_J"] - 1) < 1e-9)
+    True
+    """
+    s = series_spring(machine) if spring is None else spring
+    gap = machine.operation.air_gap_m
+    F_ser = float(np.interp(y_m - gap, s.compression_m, s.force_N))
+    F_eq5 = float(contact.normal_force(y_m - gap, *_contact_args(machine)))
+    return {"force_N": F_ser, "force_eq5_N": F_eq5, "energy_J": float(np.interp(F_ser, s.force_N, s.energy_J))}
 
 
 def method_scales(machine, n_modes: int, rotor=None, high_force_N: float = 2000.0) -> dict:

@@ -216,3 +216,21 @@ def simulate_timed(case: DropCase, **kw) -> tuple:
     t0 = time.perf_counter()
     result = simulate(case, **kw)
     return result, time.perf_counter() - t0
+
+
+def simulate_each(cases: dict, **kw) -> tuple:
+    """Run every ``DropCase`` of ``cases`` ({key: case}) with :func:`simulate_timed`, in order.
+
+    Returns
+    -------
+    results, wall_s : dict, dict
+        {key: DropResult} and {key: wall seconds}, keyed and ordered as ``cases``.
+
+    >>> runs, wall = simulate_each({"short": DropCase(t_end_s=1e-3), "shorter": DropCase(t_end_s=5e-4)})
+    >>> [(k, float(r.t[-1])) for k, r in runs.items()], list(wall) == list(runs), all(w > 0 for w in wall.values())
+    ([('short', 0.001), ('shorter', 0.0005)], True, True)
+    """
+    results, wall = {}, {}
+    for key, case in cases.items():
+        results[key], wall[key] = simulate_timed(case, **kw)
+    return results, wall
