@@ -278,7 +278,7 @@ class SweepReport:
 
 def run_sweep(cases, out_dir, executor: Executor | None = None, workers: int | None = None,
               progress: bool = True, on_result=None, retry_failed: bool = False,
-              warm: bool = True) -> SweepReport:
+              compile_first: bool = True, *, warm: bool | None = None) -> SweepReport:
     """Run ``cases`` and store each result in ``out_dir`` as soon as it finishes.
 
     Parameters
@@ -301,9 +301,22 @@ def run_sweep(cases, out_dir, executor: Executor | None = None, workers: int | N
         everything written so far stays).
     retry_failed : bool
         Rerun cases stored as ``failed`` (crashed ones always rerun).
-    warm : bool
-        Load the compiled kernel in this process first so workers find it in numba's cache.
+    compile_first : bool
+        Before starting workers, compile the drop kernel in this process (or load it from numba's
+        cache, :func:`warm_up`), so that every worker finds it in numba's cache instead of
+        compiling it (~10 s) itself.
+    warm : bool, optional
+        The former name of ``compile_first``, still accepted; when given, it wins.
+
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     rep = run_sweep([DropCase(t_end_s=1e-3)] * 2, d, workers=1, progress=False, compile_first=False)
+    ...     again = run_sweep([DropCase(t_end_s=1e-3)], d, workers=1, progress=False, warm=False)
+    >>> rep.computed, rep.rows[0]["status"], again.computed, again.reused     # identical cases run once, then reused
+    (1, 'ok', 0, 1)
     """
+    if warm is not None:
+        compile_first = bool(warm)
     t0 = time.perf_counter()
     store = Path(out_dir)
     store.mkdir(parents=True, exist_ok=True)
@@ -356,7 +369,7 @@ def run_sweep(cases, out_dir, executor: Executor | None = None, workers: int | N
                 finish(*_compute(c, k))
         elif todo:
             own = executor is None
-            if warm:
+            if compile_first:
                 warm_up()
             if own:
                 executor = local_executor(min(n_workers, len(todo)))

@@ -24,16 +24,20 @@ from ..support import check_static_sag
 from ..units import rpm_to_rad_s
 from ..validation import check_choice, check_int, check_keys, check_real
 
-__all__ = ["DropCase", "load_case", "DEFAULT_MODES_PER_PLANE"]
+__all__ = ["DropCase", "load_case", "DEFAULT_MODES_PER_PLANE", "ALL_MODES_BELOW_CUTOFF"]
 
 #: the integrators ``simulate`` offers (``DropCase.integrator``) and their default ``rtol``
 INTEGRATORS = ("lawson", "dopri5")
 DEFAULT_RTOL = {"lawson": 1e-6, "dopri5": 1e-5}
 DEFAULT_ATOL_M = {"lawson": 1e-11, "dopri5": 1e-10}
 
-#: modes per bending plane when ``n_modes`` is None: every planar free-free mode below
-#: ``fe.DEFAULT_CUTOFF_HZ`` (5 kHz; 7 modes for the paper rotor). Convergence: notebooks 01, 06.
-DEFAULT_MODES_PER_PLANE = None
+#: the value of ``DropCase.n_modes`` that means "every planar free-free mode of the rotor below
+#: ``fe.DEFAULT_CUTOFF_HZ``" (5 kHz: 7 modes per plane for the paper rotor, rigid translation and
+#: tilt included), ``fe.n_modes_for_cutoff``; ``DropCase.modes_per_plane()`` gives the count.
+#: Convergence in the mode count: notebooks 01 and 06.
+ALL_MODES_BELOW_CUTOFF = None
+#: the default of ``DropCase.n_modes``: all modes below the cut-off (``ALL_MODES_BELOW_CUTOFF``)
+DEFAULT_MODES_PER_PLANE = ALL_MODES_BELOW_CUTOFF
 
 _FROM_MACHINE = {
     "speed_rpm": ("operation", "speed_rpm"),
@@ -67,7 +71,9 @@ class DropCase:
     drop_phase_rad : float
         Angle of the unbalance (mass-centre offset) from +x at t = 0.
     n_modes : int, optional
-        Modes kept per plane (rigid-body modes included); default: every mode below 5 kHz.
+        Modes kept per plane (rigid-body modes included); default ``ALL_MODES_BELOW_CUTOFF``
+        (None): every planar free-free mode below ``fe.DEFAULT_CUTOFF_HZ`` = 5 kHz, 7 for the
+        paper rotor (:meth:`modes_per_plane` gives the number).
     rtol : float, optional
         Relative tolerance of the adaptive integrator; default ``DEFAULT_RTOL[integrator]``
         (1e-6 for "lawson", 1e-5 for "dopri5"; with ``atol_m`` 1e-11 / 1e-10 m the two give the
@@ -206,6 +212,20 @@ class DropCase:
         """
         kept = {name: getattr(self, name) for name in self._given}
         return DropCase(machine=changes.pop("machine", self.machine), **{**kept, **changes})
+
+    def modes_per_plane(self, rotor=None) -> int:
+        """The number of modes per bending plane this drop keeps: ``n_modes``, or with
+        ``ALL_MODES_BELOW_CUTOFF`` every mode of the rotor below ``fe.DEFAULT_CUTOFF_HZ``.
+
+        ``rotor`` (an ``fe.Rotor`` of the case's machine) saves building it again.
+
+        >>> DropCase(t_end_s=0.1).modes_per_plane(), DropCase(t_end_s=0.1, n_modes=4).modes_per_plane()
+        (7, 4)
+        """
+        if self.n_modes is not ALL_MODES_BELOW_CUTOFF:
+            return self.n_modes
+        from ..fe import Rotor, n_modes_for_cutoff
+        return n_modes_for_cutoff(Rotor.from_machine(self.machine) if rotor is None else rotor)
 
     @property
     def omega0_rad_s(self) -> float:
