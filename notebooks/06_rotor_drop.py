@@ -23,35 +23,34 @@
 
 # %%
 import dataclasses
-import math
 
 import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
-from rotordrop import contact, load_paper_results, plots
-from rotordrop.book import figure_path, markdown_table
-from rotordrop.drop import DropCase, classify, simulate, simulate_timed
-from rotordrop.drop.diagnostics import first_impact, impact_peak, rolling_time, whirl_history
-from rotordrop.drop.estimates import force_requirement, impact_force_estimate, method_scales, series_spring
+from rotordrop import drop_tables as tables
+from rotordrop import load_paper_results, plots
+from rotordrop.book import save_figure
+from rotordrop.drop import DropCase, classify, simulate, simulate_each, simulate_timed
+from rotordrop.drop.diagnostics import (first_impact, first_impact_peaks, impact_peak_error, per_tdb,
+                                        rolling_time, whirl_history)
+from rotordrop.drop.energy import budget_residual, budget_terms, spin_exchange
+from rotordrop.drop.estimates import (fall_energy, force_requirement, impact_force_estimate, method_scales,
+                                      series_spring, touchdown_time, unbalance_force)
 from rotordrop.drop.lagged import simulate_lagged
-from rotordrop.fe import Rotor, n_modes_for_cutoff
-from rotordrop.life import dynamic_load_rating
+from rotordrop.fe import Rotor
 from rotordrop.params import GRAVITY_M_S2, load_machine
-from rotordrop.units import rad_s_to_rpm, rpm_to_rad_s
-
+from rotordrop.units import rpm_to_rad_s
 
 m = load_machine()
 paper = load_paper_results()
 rotor = Rotor.from_machine(m)
-b = m.bearing
 gap = m.operation.air_gap_m
 R_s = m.rotor.shaft_radius_at_tdb_m
 R_i = R_s + gap
 omega0 = rpm_to_rad_s(m.operation.speed_rpm)
-J_p = rotor.polar_inertia_kg_m2
-J_i = b.inner_race_inertia_kg_m2
-n_default = DropCase(t_end_s=0.1).n_modes or n_modes_for_cutoff(rotor)
+J_p, J_i = rotor.polar_inertia_kg_m2, m.bearing.inner_race_inertia_kg_m2
+n_default = DropCase(t_end_s=0.1).modes_per_plane(rotor)     # every mode below 5 kHz
 
 # the first simulate() in a process loads the compiled kernel from numba's cache: not timed below
 simulate(DropCase(t_end_s=1e-3))
@@ -138,19 +137,9 @@ simulate(DropCase(t_end_s=1e-3))
 
 # %%
 # series stiffness contact + ball set at the static load and at ~2 kN (the peaks found below)
-sc = method_scales(m, n_default, rotor)
-ff, W_b, m_b, k_series, f_race = sc["free_free_hz"], sc["static_load_N"], sc["mass_share_kg"], sc["k_series"], sc["race_ring_hz"]
-f_bounce, v_surf, lam, h_stable = sc["bounce_hz"], sc["surface_speed_m_s"], sc["stick_rate_1_s"], sc["stable_step_s"]
-display(Markdown(f"""
-| choice | why | size for this machine |
-|---|---|---|
-| **modal reduction**, {n_default} planar modes per plane (all below 5 kHz) | 292 FE DOF are far more than the contact can excite; the cut-off is ~10× the rotor's bounce on its TDBs | free-free modes {', '.join(f'{v:.0f}' for v in ff[2:n_default])} Hz (first bending {ff[2]:.0f} Hz vs 300 Hz spin); bounce on the TDBs ≈ {f_bounce:.0f} Hz; convergence in §4 |
-| **gyroscopics at the current speed** | Eq. 1 has $\\omega G$; the paper dropped it, we keep it (one matrix-vector product per call) | $J_p$ = {J_p:.4f} kg m² from the FE geometry |
-| **quasi-static (massless) inner race**, Newton each call | a {b.inner_race_mass_kg * 1e3:.0f} g ring between contact and ball set rings at {f_race[W_b[0]] / 1e3:.0f}–{f_race[2000.0] / 1e3:.0f} kHz; resolving it explicitly needs $h\\omega \\lesssim 1$, i.e. steps of {1e6 / (2 * math.pi * f_race[2000.0]):.0f} µs or less (against the ~40 µs used), while its inertia force at the {f_bounce:.0f} Hz bounce is $(f_b/f_r)^2$ ≈ {100 * (f_bounce / f_race[W_b[0]]) ** 2:.2f} % of the spring force | series stiffness {k_series[W_b[0]][2]:.2e} N/m at {W_b[0]:.0f} N, {k_series[2000.0][2]:.2e} N/m at 2 kN |
-| **race spin a state, regularised Coulomb friction** | Eq. 9 jumps from $+\\mu_k$ to $-\\mu_k$ at $v_s = 0$: as an ODE it is ill-posed while the race rolls with the shaft; the stick band makes it continuous | $v_\\text{{reg}}$ = {m.contact.slip_velocity_reg_m_s} m/s = {100 * m.contact.slip_velocity_reg_m_s / v_surf:.2f} % of the {v_surf:.1f} m/s surface speed; stick-band rate $R_i^2\\mu_s F_n/(J_i v_\\text{{reg}})$ = {lam[0.05]:.2e} 1/s at the static load ({lam[0.05] * h_stable:.2f} per stable step; {lam[0.003] * h_stable:.1f} for $v_\\text{{reg}}$ = 0.003 m/s, which then sets the step) |
-| **race translational velocity = outer race's** | the quasi-static offset $d$ moves by micrometres; its rate is dropped from $v_s$ | measured in §2: tens of mm/s during impacts (while the slip is tens of m/s), a few mm/s while rolling |
-| **DOPRI5, adaptive**, steps capped at $1/\\omega_\\text{{max}}$ | error control on every state; the cap keeps undamped stiff modes inside the explicit stability region | cap ≈ {h_stable * 1e6:.0f} µs for {n_default} modes |
-"""))
+scales = method_scales(m, n_default, rotor)
+display(Markdown(tables.method_choices(m, scales, n_default, J_p)))
+ff, W_b, m_b, f_race = (scales[k] for k in ("free_free_hz", "static_load_N", "mass_share_kg", "race_ring_hz"))
 assert 10e3 < f_race[W_b[0]] < f_race[2000.0] < 25e3     # the 10-20 kHz ring mode of a 0.1 kg race
 assert ff[2] > 300.0                                        # first bending above the spin frequency
 
@@ -161,13 +150,7 @@ assert ff[2] > 300.0                                        # first bending abov
 # the unbalance sits, nor the bearing's internal geometry. Our choices:
 
 # %%
-keys = [("contact", "mu_kinetic"), ("contact", "mu_static"), ("contact", "contact_length_m"),
-        ("contact", "slip_velocity_reg_m_s"), ("operation", "eccentricity_m"), ("rotor", "modal_damping_ratio"),
-        ("rotor", "sections_m"), ("bearing", "radial_clearance_m"), ("bearing", "pitch_diameter_m"),
-        ("bearing", "inner_race_mass_kg"), ("bearing", "inner_race_inertia_kg_m2")]
-display(Markdown(markdown_table(["key", "value", "source"], [
-    (f"`[{sec}] {key}`", "stepped geometry" if key == "sections_m" else f"{getattr(getattr(m, sec), key):g}",
-     m.sources[sec][key]) for sec, key in keys])))
+display(Markdown(tables.assumptions(m)))       # the inputs of tables.DROP_ASSUMPTIONS
 
 # %% [markdown]
 # ## 2 · The reference drop
@@ -177,42 +160,26 @@ display(Markdown(markdown_table(["key", "value", "source"], [
 
 # %%
 ref, wall_ref = simulate_timed(DropCase(t_end_s=1.0))
-pk = ref.peaks()
-st = ref.stats
-display(Markdown(
-    f"1 s of drop: **{st['steps']} steps** ({st['rejected']} rejected, {st['rhs_calls']} right-hand sides, "
-    f"{st['newton_iterations']} Newton iterations), **{wall_ref:.2f} s wall** "
-    f"({st['wall_s']:.2f} s in the integrator), median step {np.median(np.diff(ref.t)) * 1e6:.0f} µs."))
-t, X = ref.t, ref.displacement_m
-Fc = ref.contact_force_N
-first = [e.peak_N for e in first_impact(ref)]
-t_touch = float(t[np.argmax(Fc[:, 0] > 0)])
+pk, st = ref.peaks(), ref.stats
+display(Markdown(tables.run_cost(ref, wall_ref)))
+t, Fc = ref.t, ref.contact_force_N
 # free fall across the gap, the mass centre starting with e*Omega upwards (drop phase 0): see section 1
-v_e = m.operation.eccentricity_m * omega0
-assert abs(t_touch - (v_e + math.sqrt(v_e ** 2 + 2 * GRAVITY_M_S2 * gap)) / GRAVITY_M_S2) < 5e-5
+assert abs(first_impact(ref)[0].start_s - touchdown_time(m)) < 5e-5
 assert st["steps"] / ref.t[-1] < 1e5                           # far fewer than the ~3e5/s of explicit contact steps
 
 # %%
-fig = plots.drop_histories(ref, "displacement_m", gap_m=gap, paper_lines=[
-    (paper[f"max_y_TDB{k + 1}"]["value"], f"paper max |y| {paper[f'max_y_TDB{k + 1}']['value'] * 1e3:.3f} mm") for k in range(2)])
-fig.suptitle("Fig. 9 reproduced: shaft displacement at the touchdown bearings (18 000 rpm, rigid housing)")
-fig.tight_layout()
-fig.savefig(figure_path("fig06_fig9_displacement.png"), dpi=120)
+fig = plots.drop_histories(ref, "displacement_m", gap_m=gap, paper_lines=tables.fig9_paper_lines(paper))
+save_figure(fig, "fig06_fig9_displacement.png",
+            "Fig. 9 reproduced: shaft displacement at the touchdown bearings (18 000 rpm, rigid housing)")
 
 # %%
-fig = plots.drop_histories(ref, "contact_force_N", friction=True, static_N=W_b, notes=[
-    f"our peak {pk[f'peak_Fc_TDB{k + 1}_N'] / 1e3:.2f} kN\n"
-    f"paper: {paper[f'peak_Fc_TDB{k + 1}']['value'] / 1e3:.0f} kN (Fig. 10 text), "
-    f"{paper[f'peak_Fc_TDB{k + 1}_nosupport_fig12']['value'] / 1e3:.2f} kN (Fig. 12 text)" for k in range(2)])
-fig.suptitle("Fig. 10 reproduced: shaft / inner-race contact force (the paper's values are off this scale)")
-fig.tight_layout()
-fig.savefig(figure_path("fig06_fig10_contact_force.png"), dpi=120)
+fig = plots.drop_histories(ref, "contact_force_N", friction=True, static_N=W_b, notes=tables.fig10_notes(pk, paper))
+save_figure(fig, "fig06_fig10_contact_force.png",
+            "Fig. 10 reproduced: shaft / inner-race contact force (the paper's values are off this scale)")
 
 # %%
-fig = plots.orbits_split(ref, 0.3)
-fig.suptitle("Fig. 11 reproduced: shaft-centre orbits with the clearance circle")
-fig.tight_layout()
-fig.savefig(figure_path("fig06_fig11_orbits.png"), dpi=120)
+save_figure(plots.orbits_split(ref, 0.3), "fig06_fig11_orbits.png",
+            "Fig. 11 reproduced: shaft-centre orbits with the clearance circle")
 
 # %% [markdown]
 # **What the figures show.** Both journals touch down together after 4.8 ms. The first impact
@@ -225,21 +192,9 @@ fig.savefig(figure_path("fig06_fig11_orbits.png"), dpi=120)
 # deflection at the peak force.
 
 # %%
-fig = plots.spin_histories(ref, R_s, R_i)
-fig.tight_layout()
-fig.savefig(figure_path("fig06_speeds.png"), dpi=120)
-
+save_figure(plots.spin_histories(ref, R_s, R_i), "fig06_speeds.png")
 t_rolls = rolling_time(ref)
-d_rate = np.gradient(ref.race_offset_m, t, axis=0)
-display(Markdown(
-    f"Races roll (|v_s| < v_reg from then on) from **{t_rolls[0]:.3f} s** (TDB1) and **{t_rolls[1]:.3f} s** "
-    f"(TDB2). The rotor loses only {rad_s_to_rpm(omega0 - ref.rotor_speed_rad_s[-1]):.1f} rpm: friction decelerates it only "
-    f"while the races slip, and the paper's equations carry no drag that would keep slowing it. "
-    f"Largest race-offset rate neglected in $v_s$: {np.abs(d_rate).max() * 1e3:.1f} mm/s, during impacts, while "
-    f"the slip is tens of m/s (so μ = μ_k regardless); after 0.5 s it is {np.abs(d_rate[t > 0.5]).max() * 1e3:.2f} mm/s, "
-    f"{100 * np.abs(d_rate[t > 0.5]).max() / ref.meta['case']['slip_velocity_reg_m_s']:.0f} % of the stick band, "
-    f"so the rolling-phase friction may be off by up to that fraction of μ_s F_n — a small force that the "
-    f"stuck race absorbs either way."))
+display(Markdown(tables.spin_down(ref, t_rolls, after_s=0.5)))
 late = t > 0.5
 assert all(tr < 0.35 for tr in t_rolls)
 assert np.all(np.abs(ref.slip_velocity_m_s[late]) < ref.meta["case"]["slip_velocity_reg_m_s"])
@@ -247,6 +202,14 @@ assert np.allclose(ref.race_speed_rad_s[-1] * R_i, ref.rotor_speed_rad_s[-1] * R
 # the mean contact force while rolling is the beam-statics share of the weight, plus the centripetal
 # load of the rocking (a pendulum of amplitude theta_0 adds ~theta_0^2/4: 3-4 % at the ~20 deg of section 5)
 assert np.all(Fc[late].mean(axis=0) > W_b) and np.allclose(Fc[late].mean(axis=0), W_b, rtol=0.05)
+
+# %% [markdown]
+# The races roll from about a quarter of a second on (0.24 s at TDB1, 0.28 s at TDB2). The rotor
+# loses only 50 rpm: friction decelerates it only while the races slip, and the paper's equations
+# carry no drag that would keep slowing it. The race-offset rate that $v_s$ leaves out reaches
+# ~54 mm/s during impacts, while the slip is tens of m/s (so μ = μ_k regardless). After 0.5 s it
+# is below 8 mm/s, 16 % of the stick band, so the rolling-phase friction may be off by up to that
+# fraction of $\mu_s F_n$ — a small force that the stuck race absorbs either way.
 
 # %% [markdown]
 # ### Energy budget
@@ -258,39 +221,25 @@ assert np.all(Fc[late].mean(axis=0) > W_b) and np.allclose(Fc[late].mean(axis=0)
 
 # %%
 E = ref.energy
-E_rot_lost = 0.5 * J_p * (omega0 ** 2 - ref.rotor_speed_rad_s ** 2)
-E_races = 0.5 * J_i * np.sum(ref.race_speed_rad_s ** 2, axis=1)
-sources = {"gravity potential released": -E["gravity_potential"],
-           "axial thrust work (rotor pushed onto the face)": E["work_thrust"],
-           "unbalance work": E["work_unbalance"]}
-sinks = {"kinetic (lateral + axial)": E["kinetic"],
-         "rotor strain": E["rotor_strain"], "contact + ball-set strain": E["contact_strain"] + E["ball_strain"],
-         "dissipated by damping (modal + axial face)": E["dissipated_damping"],
-         "friction on the quasi-static race's translation": E["friction_on_race_translation"],
-         "budget residual (integration error)": E["total"] - E["total"][0]}
-fig = plots.energy_panels(t, {"rotor spin energy lost": E_rot_lost, "spin energy of both races": E_races,
-                              "dissipated by friction": E["dissipated_friction"]},
-                          sources, sinks, m.rotor.mass_kg * GRAVITY_M_S2 * gap * 1e3)
-fig.tight_layout()
-fig.savefig(figure_path("fig06_energy.png"), dpi=120)
-residual = np.max(np.abs(E["total"] - E["total"][0]))
-E_fall_total = m.rotor.mass_kg * GRAVITY_M_S2 * gap
-display(Markdown(
-    f"At 1 s: rotor spin energy lost {E_rot_lost[-1]:.1f} J, races hold {E_races[-1]:.1f} J, friction dissipated "
-    f"{E['dissipated_friction'][-1]:.1f} J; gravity released {-E['gravity_potential'][-1] * 1e3:.1f} mJ, the axial "
-    f"thrust did {E['work_thrust'][-1] * 1e3:.1f} mJ and the unbalance {E['work_unbalance'][-1] * 1e3:.1f} mJ of work; "
-    f"damping dissipated {E['dissipated_damping'][-1] * 1e3:.1f} mJ. The friction force on the race's own "
-    f"(quasi-static, micrometre) translation, which the slip speed leaves out by assumption, is "
-    f"{E['friction_on_race_translation'][-1] * 1e3:.2f} mJ: the price of the massless race in energy. "
-    f"With it the budget closes: the largest residual is {residual * 1e3:.2f} mJ, "
-    f"{residual / E_fall_total:.1%} of the {E_fall_total * 1e3:.1f} mJ the 0.1 mm fall releases "
-    f"(integration error; it shrinks with the tolerance, see tests/test_drop.py)."))
-assert abs(E["dissipated_friction"][-1] / E_races[-1] - 1) < 0.01
-L_rotor = J_p * (omega0 - ref.rotor_speed_rad_s[-1]) / R_s
-L_races = J_i * np.sum(ref.race_speed_rad_s[-1]) / R_i
-assert abs(L_races / L_rotor - 1) < 1e-3
-assert residual < 0.02 * E_fall_total
+spin = spin_exchange(ref, J_p, J_i, R_s, R_i)
+E_fall_total = fall_energy(m)                              # m g c, the whole rotor across the gap
+fig = plots.energy_panels(t, {"rotor spin energy lost": spin["rotor_lost_J"], "spin energy of both races": spin["races_J"],
+                              "dissipated by friction": E["dissipated_friction"]}, *budget_terms(E), E_fall_total * 1e3)
+save_figure(fig, "fig06_energy.png")
+display(Markdown(tables.energy_at_end(ref, spin, E_fall_total)))
+assert abs(E["dissipated_friction"][-1] / spin["races_J"][-1] - 1) < 0.01
+assert abs(spin["races_impulse_N_s"] / spin["rotor_impulse_N_s"] - 1) < 1e-3
+assert budget_residual(E) < 0.02 * E_fall_total
 assert abs(E["friction_on_race_translation"][-1]) < 0.05 * E_fall_total
+
+# %% [markdown]
+# The rotor's lost spin energy (495 J) splits evenly, as it must: half into the races' spin, half
+# into friction heat. The lateral and axial motion deals in tens of millijoules: the work of
+# gravity, of the axial thrust and of the unbalance, and what damping dissipates. The
+# friction force on the race's own (quasi-static, micrometre) translation, which the slip speed
+# leaves out by assumption, does half a millijoule: the price of the massless race in energy. With
+# it the budget closes to within 0.6 % of the 31.4 mJ the 0.1 mm fall releases (integration error;
+# it shrinks with the tolerance, see tests/test_drop.py).
 
 # %% [markdown]
 # ## 3 · The paper's numbers beside ours
@@ -309,51 +258,28 @@ assert abs(E["friction_on_race_translation"][-1]) < 0.05 * E_fall_total
 # $m g$ = 314 N and the unbalance $m e\omega^2$ = 142 N.
 
 # %%
-m_paper = m.rotor.mass_kg                                   # Table 2: 32 kg
-v_imp = math.sqrt(2 * GRAVITY_M_S2 * gap)
-E_fall = 0.5 * m_b * v_imp ** 2
-F_u = m_paper * m.operation.eccentricity_m * omega0 ** 2
+assert abs(unbalance_force(m) - 142.0) < 0.5 and abs(m.rotor.mass_kg * GRAVITY_M_S2 - 314.0) < 0.5
 spring = series_spring(m)                                   # contact and ball set in series, tabulated
-F_tab, V_tab = spring.force_N, spring.energy_J
 F_est = impact_force_estimate(m, rotor=rotor, spring=spring)
 F_est_no_gravity = impact_force_estimate(m, gravity_work=False, rotor=rotor, spring=spring)
-assert abs(F_u - 142.0) < 0.5 and abs(m_paper * GRAVITY_M_S2 - 314.0) < 0.5
+E_fall = fall_energy(m, m_b)                                # 1/2 m_b v^2 per TDB
 
-rig, w_rig = simulate_timed(DropCase(t_end_s=0.012, n_modes=2, mu_kinetic=0.0, mu_static=0.0, eccentricity_m=0.0))
-flx, w_flx = simulate_timed(DropCase(t_end_s=0.012, mu_kinetic=0.0, mu_static=0.0, eccentricity_m=0.0))
-first_rig = [first_impact(rig)[k].peak_N for k in range(2)]
-first_flx = [first_impact(flx)[k].peak_N for k in range(2)]
+frictionless = dict(t_end_s=0.012, mu_kinetic=0.0, mu_static=0.0, eccentricity_m=0.0)
+rig, w_rig = simulate_timed(DropCase(n_modes=2, **frictionless))
+flx, w_flx = simulate_timed(DropCase(**frictionless))
+first_rig, first_flx = first_impact_peaks(rig), first_impact_peaks(flx)
+ph_runs, ph_wall = simulate_each({ph: DropCase(t_end_s=0.25, drop_phase_rad=float(ph)) for ph in np.arange(8) * np.pi / 4})
+ph_peak = np.array([per_tdb(r.peaks(), "peak_Fc_{}_N") for r in ph_runs.values()])
 
-phases = np.arange(8) * np.pi / 4
-ph_runs = [simulate_timed(DropCase(t_end_s=0.25, drop_phase_rad=float(p))) for p in phases]
-ph_peak = np.array([[r.peaks()[f"peak_Fc_TDB{k + 1}_N"] for k in range(2)] for r, _ in ph_runs])
-ph_maxy = np.array([[r.peaks()[f"max_y_TDB{k + 1}_m"] for k in range(2)] for r, _ in ph_runs])
-w_ph = sum(w for _, w in ph_runs)
-
-per_tdb = [  # (quantity, TDB1, TDB2)
-    ("static mass share $m_b$ [kg] (beam statics)", *(f"{v:.2f}" for v in m_b)),
-    ("static load $m_b g$ [N]", *(f"{v:.0f}" for v in W_b)),
-    ("unbalance share $m_b e\\omega^2$ [N]", *(f"{v:.0f}" for v in m_b * m.operation.eccentricity_m * omega0 ** 2)),
-    ("impact speed $\\sqrt{2gc}$ [mm/s]", f"{v_imp * 1e3:.1f}", f"{v_imp * 1e3:.1f}"),
-    ("impact energy $\\tfrac12 m_b v^2$ [mJ]", *(f"{v * 1e3:.1f}" for v in E_fall)),
-    ("**estimate**: series-spring force storing that energy and gravity's work during the compression [N]",
-     *(f"{v:.0f}" for v in F_est)),
-    ("the same without gravity's work [N]", *(f"{v:.0f}" for v in F_est_no_gravity)),
-    ("sim: rigid rotor ($n$ = 2), no friction, no unbalance, first impact [N]", *(f"{v:.0f}" for v in first_rig)),
-    ("sim: flexible rotor, no friction, no unbalance, first impact [N]", *(f"{v:.0f}" for v in first_flx)),
-    ("sim: reference drop, first impact [N]", *(f"{v:.0f}" for v in first)),
-    ("sim: reference drop, peak over 1 s [N]", f"{pk['peak_Fc_TDB1_N']:.0f}", f"{pk['peak_Fc_TDB2_N']:.0f}"),
-    ("sim: peak over 0.25 s, 8 unbalance phases, min–max [N]",
-     *(f"{ph_peak[:, k].min():.0f}–{ph_peak[:, k].max():.0f}" for k in range(2))),
-    ("synchronous whirl around the whole clearance, $m_b c\\,\\omega^2$ [N]", *(f"{v:.0f}" for v in m_b * gap * omega0 ** 2)),
-]
-display(Markdown(markdown_table(["", "TDB1 (front)", "TDB2 (rear)"], per_tdb)))
-print("rigid-rotor first impact / estimate: " + " / ".join(f"{q:.3f}" for q in np.array(first_rig) / F_est)
-      + "   (without gravity's work: " + " / ".join(f"{q:.3f}" for q in np.array(first_rig) / F_est_no_gravity) + ")")
+display(Markdown(tables.impact_estimate(
+    m, scales, estimate_N=F_est, estimate_no_gravity_N=F_est_no_gravity, first_rigid_N=first_rig,
+    first_flexible_N=first_flx, reference=ref, phase_runs=list(ph_runs.values()))))
+print(f"rigid-rotor first impact / estimate: {(first_rig / F_est).round(3)} "
+      f"(without gravity's work: {(first_rig / F_est_no_gravity).round(3)})")
 # the rigid rotor lands where the estimate says (within the pitch coupling of two simultaneous impacts)
-assert np.all(np.abs(np.array(first_rig) / F_est - 1) < 0.25)
+assert np.all(np.abs(first_rig / F_est - 1) < 0.25)
 # rotor flexibility softens the first impact: the journal decelerates before the rest of the rotor does
-assert np.all(np.array(first_flx) < 0.75 * np.array(first_rig))
+assert np.all(first_flx < 0.75 * first_rig)
 # every peak we see is of the order of the estimate, never tens of kN
 assert np.all(ph_peak > 0.5 * F_est) and np.all(ph_peak < 1.2 * F_est) and ph_peak.max() < 3e3
 
@@ -371,33 +297,10 @@ assert np.all(ph_peak > 0.5 * F_est) and np.all(ph_peak < 1.2 * F_est) and ph_pe
 # ### What the paper's numbers would need
 
 # %%
-paper_F = [("peak_Fc_TDB1", "Fig. 10 text, front"), ("peak_Fc_TDB2", "Fig. 10 text, rear"),
-           ("peak_Fc_TDB1_nosupport_fig12", "Fig. 12 text, TDB1"), ("peak_Fc_TDB2_nosupport_fig12", "Fig. 12 text, TDB2"),
-           ("peak_Fc_conclusions_nosupport", "Conclusions")]
-C_dyn = dynamic_load_rating(b.n_balls, b.ball_diameter_m, b.pitch_diameter_m)
-need = {key: force_requirement(m, paper[key]["value"], spring) for key, _ in paper_F}
-display(Markdown(markdown_table(
-    ["paper value", "F [N]", "Eq. 5 penetration [µm]", "ball-set deflection [µm]", "shaft y, series [mm]",
-     "shaft y, Eq. 5 alone [mm]", "largest ball load [kN]", "energy stored [J]", "× the front impact energy",
-     "impact speed needed [m/s]"],
-    [(where, f"{paper[key]['value']:.4g}", f"{q['penetration_m'] * 1e6:.1f}", f"{q['ball_deflection_m'] * 1e6:.0f}",
-      f"{(gap + q['penetration_m'] + q['ball_deflection_m']) * 1e3:.3f}", f"{(gap + q['penetration_m']) * 1e3:.3f}",
-      f"{q['largest_ball_load_N'] / 1e3:.3g}", f"{q['energy_J']:.3g}", f"{q['energy_J'] / E_fall[0]:.3g}",
-      f"{math.sqrt(2 * q['energy_J'] / m_b[0]):.3g}") for (key, where), q in zip(paper_F, need.values())])))
-rows = []
-for k in range(2):
-    y_p = paper[f"max_y_TDB{k + 1}"]["value"]
-    F_ser = float(np.interp(y_p - gap, spring.compression_m, F_tab))
-    F_eq5 = contact.normal_force(y_p - gap, m.contact.E_Pa, m.contact.contact_length_m, gap)
-    rows.append((f"TDB{k + 1}", f"{y_p * 1e3:.3f}", f"{pk[f'max_y_TDB{k + 1}_m'] * 1e3:.4f}", f"{F_ser / 1e3:.2f}",
-                 f"{F_eq5 / 1e3:.1f}", f"{float(np.interp(F_ser, F_tab, V_tab)) / E_fall[k]:.3g}"))
-display(Markdown(markdown_table(
-    ["TDB", "paper max y [mm]", "ours [mm]", "force for the paper's y, series [kN]",
-     "force for the paper's y, Eq. 5 alone [kN]", "energy for it / impact energy"], rows)))
-display(Markdown(
-    f"Spin energy of the rotor $\\tfrac12 J_p\\Omega_0^2$ = {0.5 * J_p * omega0 ** 2 / 1e3:.1f} kJ "
-    f"(with Table 2's $I_r$ = 0.795 kg m² read as polar: {0.5 * 0.795 * omega0 ** 2 / 1e6:.2f} MJ); "
-    f"ISO 281 dynamic load rating of the bearing C = {C_dyn / 1e3:.1f} kN."))
+need = {key: force_requirement(m, paper[key]["value"], spring) for key, _ in tables.PAPER_FORCES}
+display(Markdown(tables.force_requirements(m, paper, need, E_fall[0], m_b[0])))
+display(Markdown(tables.paper_displacements(m, paper, pk, spring, E_fall)))
+display(Markdown(tables.spin_energy_and_rating(m, J_p)))
 assert need["peak_Fc_TDB1_nosupport_fig12"]["energy_J"] > 20 * E_fall[0]
 assert need["peak_Fc_TDB1"]["energy_J"] > 500 * E_fall[0]
 assert need["peak_Fc_conclusions_nosupport"]["penetration_m"] > 50 * gap
@@ -462,25 +365,11 @@ assert need["peak_Fc_conclusions_nosupport"]["penetration_m"] > 50 * gap
 # 1e-5 / 1e-10 m; the optional `integrator="lawson"` defaults to 1e-6 / 1e-11 m).
 
 # %%
-T_CONV = 0.25
-tol_runs = {rt: simulate_timed(DropCase(t_end_s=T_CONV, rtol=rt, atol_m=rt * 1e-5)) for rt in (1e-4, 1e-5, 1e-6, 1e-7)}
-W_SHORT = 0.03                               # first impact and its rebounds
-tight = tol_runs[1e-7][0]
-
-
-rows = []
-for rt, (r, w) in tol_runs.items():
-    p = r.peaks()
-    err = max(abs(impact_peak(r, W_SHORT)[k] / impact_peak(tight, W_SHORT)[k] - 1) for k in range(2))
-    rows.append(f"| {rt:.0e} | {r.stats['steps']} | {r.stats['rejected']} | {w:.2f} ({r.stats['wall_s']:.2f}) | "
-                f"{impact_peak(r, W_SHORT)[0]:.1f} / {impact_peak(r, W_SHORT)[1]:.1f} | {100 * err:.3f} % | "
-                f"{p['peak_Fc_TDB1_N']:.0f} / {p['peak_Fc_TDB2_N']:.0f} | "
-                f"{p['max_y_TDB1_m'] * 1e6:.2f} / {p['max_y_TDB2_m'] * 1e6:.2f} |")
-display(Markdown(
-    f"| rtol | steps | rejected | wall (integrator) [s] | peak $F_c$ in the first {W_SHORT * 1e3:.0f} ms, TDB1 / TDB2 [N] | "
-    f"vs rtol 1e-7 | peak $F_c$ over {T_CONV} s [N] | max y over {T_CONV} s [µm] |\n"
-    "|---|---|---|---|---|---|---|---|\n" + "\n".join(rows)))
-err_default = max(abs(impact_peak(tol_runs[DropCase().rtol][0], W_SHORT)[k] / impact_peak(tight, W_SHORT)[k] - 1) for k in range(2))
+T_CONV, W_SHORT = 0.25, 0.03                 # run length; the short window: first impact and its rebounds
+tol_runs, tol_wall = simulate_each({rt: DropCase(t_end_s=T_CONV, rtol=rt, atol_m=rt * 1e-5) for rt in (1e-4, 1e-5, 1e-6, 1e-7)})
+tight = tol_runs[1e-7]
+display(Markdown(tables.tolerance(tol_runs, tol_wall, tight, W_SHORT, T_CONV)))
+err_default = impact_peak_error(tol_runs[DropCase().rtol], tight, W_SHORT)
 assert err_default < 0.02                    # the issue's accuracy target, on the short window
 
 # %% [markdown]
@@ -501,28 +390,13 @@ assert err_default < 0.02                    # the issue's accuracy target, on t
 # ### Mode count
 
 # %%
-mode_list = sorted({2, 4, 6, n_default, 8, 10})
-mode_runs = {n: simulate_timed(DropCase(t_end_s=T_CONV, n_modes=n)) for n in mode_list}
-rows = []
-for n, (r, w) in mode_runs.items():
-    p = r.peaks()
-    fi = [first_impact(r)[k].peak_N for k in range(2)]
-    rows.append(f"| {n}{' (default)' if n == n_default else ''} | {ff[n - 1]:.0f} | {r.stats['steps']} | "
-                f"{w:.2f} ({r.stats['wall_s']:.2f}) | "
-                f"{fi[0]:.0f} / {fi[1]:.0f} | {p['peak_Fc_TDB1_N']:.0f} / {p['peak_Fc_TDB2_N']:.0f} | "
-                f"{p['max_y_TDB1_m'] * 1e6:.2f} / {p['max_y_TDB2_m'] * 1e6:.2f} | {' / '.join(classify(r).label)} |")
-display(Markdown(
-    f"| modes per plane | highest kept [Hz] | steps | wall (integrator) [s] | first impact TDB1 / TDB2 [N] | "
-    f"peak over {T_CONV} s [N] | max y [µm] | regime |\n|---|---|---|---|---|---|---|---|\n" + "\n".join(rows)))
-assert classify(mode_runs[2][0]).label == ("backward_whirl", "backward_whirl")     # the rigid rotor whirls
-assert set(classify(mode_runs[n_default][0]).label) <= {"bouncing", "rolling"}      # the flexible one does not
-fi_def = np.array([first_impact(mode_runs[n_default][0])[k].peak_N for k in range(2)])
-fi_10 = np.array([first_impact(mode_runs[10][0])[k].peak_N for k in range(2)])
-assert np.all(np.abs(fi_def / fi_10 - 1) < 0.04)
-for n in mode_list:
-    if n >= 6:
-        for k in range(2):
-            assert abs(mode_runs[n][0].peaks()[f"max_y_TDB{k + 1}_m"] - mode_runs[10][0].peaks()[f"max_y_TDB{k + 1}_m"]) < 3e-6
+mode_runs, mode_wall = simulate_each({n: DropCase(t_end_s=T_CONV, n_modes=n) for n in sorted({2, 4, 6, n_default, 8, 10})})
+display(Markdown(tables.mode_count(mode_runs, mode_wall, ff, n_default, T_CONV)))
+assert classify(mode_runs[2]).label == ("backward_whirl", "backward_whirl")     # the rigid rotor whirls
+assert set(classify(mode_runs[n_default]).label) <= {"bouncing", "rolling"}      # the flexible one does not
+assert np.all(np.abs(first_impact_peaks(mode_runs[n_default]) / first_impact_peaks(mode_runs[10]) - 1) < 0.04)
+max_y_10 = per_tdb(mode_runs[10].peaks(), "max_y_{}_m")
+assert all(np.all(np.abs(per_tdb(r.peaks(), "max_y_{}_m") - max_y_10) < 3e-6) for n, r in mode_runs.items() if n >= 6)
 
 # %% [markdown]
 # The plain modal basis misses the local flexibility of the shaft at the TDB that the dropped
@@ -530,16 +404,12 @@ for n in mode_list:
 # exactly that static flexibility (`fe.modal_reduction(residual_nodes=...)`, notebook 01):
 
 # %%
-res_runs = {n: simulate_timed(DropCase(t_end_s=0.012, n_modes=n, residual_flexibility=True)) for n in (5, n_default, 10)}
-plain_runs = {n: simulate_timed(DropCase(t_end_s=0.012, n_modes=n)) for n in (5, n_default, 10, 14)}
+res_runs, _ = simulate_each({n: DropCase(t_end_s=0.012, n_modes=n, residual_flexibility=True) for n in (5, n_default, 10)})
+plain_runs, _ = simulate_each({n: DropCase(t_end_s=0.012, n_modes=n) for n in (5, n_default, 10, 14)})
+display(Markdown(tables.residual_vectors(plain_runs, res_runs)))
 # peak over 12 ms as recorded: only the first impact happens by then
-plain12 = {n: r.contact_force_N.max(axis=0) for n, (r, w) in plain_runs.items()}
-res12 = {n: r.contact_force_N.max(axis=0) for n, (r, w) in res_runs.items()}
-rows = [f"| {n} | plain | {plain12[n][0]:.0f} / {plain12[n][1]:.0f} | {r.stats['steps']} |" for n, (r, w) in plain_runs.items()]
-rows += [f"| {n} | + residual vectors | {res12[n][0]:.0f} / {res12[n][1]:.0f} | {r.stats['steps']} |"
-         for n, (r, w) in res_runs.items()]
-display(Markdown("| modes per plane | basis | first impact TDB1 / TDB2 [N] | steps to 12 ms |\n|---|---|---|---|\n"
-                 + "\n".join(rows)))
+plain12 = {n: r.contact_force_N.max(axis=0) for n, r in plain_runs.items()}
+res12 = {n: r.contact_force_N.max(axis=0) for n, r in res_runs.items()}
 conv = res12[10]
 assert np.all(np.abs(res12[n_default] / conv - 1) < 0.005)   # converged with residual vectors
 assert np.all(np.abs(plain12[14] / conv - 1) < 0.01)          # plain modes approach it ...
@@ -569,25 +439,11 @@ assert np.all(np.abs(plain12[n_default] / conv - 1) < 0.05)   # ... the default 
 
 # %%
 T_FR = 0.4
-vreg_runs = {v: simulate_timed(DropCase(t_end_s=T_FR, slip_velocity_reg_m_s=v)) for v in (0.2, 0.05, 0.01, 0.003)}
-rows = []
-for v, (r, w) in vreg_runs.items():
-    p = r.peaks()
-    fi = [first_impact(r)[k].peak_N for k in range(2)]
-    roll = [float(r.t[np.argmax(r.race_speed_rad_s[:, k] * R_i >= 0.99 * r.rotor_speed_rad_s * R_s)]) for k in range(2)]
-    ratio = r.race_speed_rad_s[-1] * R_i / (r.rotor_speed_rad_s[-1] * R_s)
-    rows.append(f"| {v} | {r.stats['steps']} | {r.stats['rejected']} | {w:.2f} ({r.stats['wall_s']:.2f}) | "
-                f"{fi[0]:.0f} / {fi[1]:.0f} | "
-                f"{p['peak_Fc_TDB1_N']:.0f} / {p['peak_Fc_TDB2_N']:.0f} | {roll[0]:.3f} / {roll[1]:.3f} | "
-                f"{ratio[0]:.5f} / {ratio[1]:.5f} | {rad_s_to_rpm(r.rotor_speed_rad_s[-1]):.1f} |")
-display(Markdown(
-    f"| $v_{{reg}}$ [m/s] | steps | rejected | wall (integrator) [s] | first impact [N] | peak over {T_FR} s [N] | "
-    f"race at 99 % of rolling [s] | $\\omega_i R_i / \\omega R_s$ at {T_FR} s | rotor [rpm] |\n"
-    "|---|---|---|---|---|---|---|---|---|\n" + "\n".join(rows)))
-v_ref = vreg_runs[0.003][0]
-for v, (r, _) in vreg_runs.items():
-    for k in range(2):
-        assert abs(first_impact(r)[k].peak_N / first_impact(v_ref)[k].peak_N - 1) < 0.01
+vreg_runs, vreg_wall = simulate_each({v: DropCase(t_end_s=T_FR, slip_velocity_reg_m_s=v) for v in (0.2, 0.05, 0.01, 0.003)})
+display(Markdown(tables.friction_band(vreg_runs, vreg_wall, R_s, R_i, T_FR)))
+v_ref = vreg_runs[0.003]
+for r in vreg_runs.values():
+    assert np.all(np.abs(first_impact_peaks(r) / first_impact_peaks(v_ref) - 1) < 0.01)
     assert np.allclose(r.race_speed_rad_s[-1] * R_i, r.rotor_speed_rad_s[-1] * R_s, rtol=2e-3)
     assert abs(r.rotor_speed_rad_s[-1] / v_ref.rotor_speed_rad_s[-1] - 1) < 1e-4
 
@@ -602,33 +458,10 @@ for v, (r, _) in vreg_runs.items():
 
 # %%
 fig, axs = plt.subplots(1, 3, figsize=(15, 4.2))
-ax = plots.divergence_from(tight, {f"rtol {rt:.0e}": tol_runs[rt][0] for rt in (1e-4, 1e-5, 1e-6)}, T_CONV, ax=axs[0])
-ax.axvline(W_SHORT, color="k", ls=":", lw=0.8)
-ax.set_ylabel("|y − y(rtol 1e-7)| at TDB1 [m]")
-ax.set_title("chaotic bouncing: runs part after ~0.04 s\n(floor ~1e-7 m: linear interpolation)")
-ax.legend(fontsize=8)
-ax = axs[1]
-ns = np.array(mode_list)
-for k in range(2):
-    ax.plot(ns, [first_impact(mode_runs[n][0])[k].peak_N for n in ns], "o-", color=f"C{k}", label=f"first impact TDB{k + 1}")
-    ax.plot(ns, [mode_runs[n][0].peaks()[f"peak_Fc_TDB{k + 1}_N"] for n in ns], "x--", color=f"C{k}",
-            label=f"peak over {T_CONV} s TDB{k + 1}")
-ax.axvline(n_default, color="k", ls=":", lw=0.8)
-ax.set_xlabel("modes per plane")
-ax.set_ylabel("contact force [N]")
-ax.set_title("mode count")
-ax.legend(fontsize=8)
-ax = axs[2]
-vs = np.array(list(vreg_runs))
-ax.loglog(vs, [vreg_runs[v][0].stats["steps"] for v in vs], "o-", label="accepted steps")
-ax.loglog(vs, [vreg_runs[v][0].stats["rejected"] + 1 for v in vs], "x--", label="rejected steps + 1")
-ax.axvline(m.contact.slip_velocity_reg_m_s, color="k", ls=":", lw=0.8)
-ax.set_xlabel("stick band $v_{reg}$ [m/s]")
-ax.set_ylabel(f"steps for {T_FR} s")
-ax.set_title("cost of the friction regularisation")
-ax.legend(fontsize=8)
-fig.tight_layout()
-fig.savefig(figure_path("fig06_convergence.png"), dpi=120)
+plots.tolerance_divergence(tight, {rt: tol_runs[rt] for rt in (1e-4, 1e-5, 1e-6)}, T_CONV, W_SHORT, ax=axs[0])
+plots.mode_count_forces(mode_runs, T_CONV, n_default, ax=axs[1])
+plots.stick_band_cost(vreg_runs, T_FR, m.contact.slip_velocity_reg_m_s, ax=axs[2])
+save_figure(fig, "fig06_convergence.png")
 
 # %% [markdown]
 # ## 5 · Whirl: bouncing, forward or backward?
@@ -646,19 +479,8 @@ fig.savefig(figure_path("fig06_convergence.png"), dpi=120)
 
 # %%
 wh = whirl_history(ref, gap)
-turns, h_norm, frac, psi_late = wh["turns"], wh["h_norm"], wh["contact_fraction"], wh["psi_settled_deg"]
-f_rock, f_pend, spin_turns = wh["rocking_hz"], wh["pendulum_hz"], wh["spin_turns"]
-fig = plots.whirl_angle_and_contact(wh)
-fig.tight_layout()
-fig.savefig(figure_path("fig06_whirl.png"), dpi=120)
-display(Markdown(
-    f"From first contact to 1 s: net whirl {turns[0]:+.3f} / {turns[1]:+.3f} turns (the rotor turns "
-    f"{spin_turns:.0f} times); normalised orbital angular momentum $\\langle h\\rangle/(c^2\\omega)$ = "
-    f"{h_norm[0]:+.1e} / {h_norm[1]:+.1e}; contact fraction in the first 50 ms "
-    f"{frac[:, :5].mean(axis=1).round(2)}, after 0.5 s {frac[:, 50:].mean(axis=1).round(3)}; after 0.5 s the "
-    f"journals sit at mean ψ = {psi_late.mean(axis=0).round(1)} ° and rock by at most "
-    f"±{np.abs(psi_late + 90).max(axis=0).round(1)} ° at {f_rock:.1f} Hz, against $\\sqrt{{g/c}}/2\\pi$ = "
-    f"{f_pend:.1f} Hz for a pendulum of length c."))
+save_figure(plots.whirl_angle_and_contact(wh), "fig06_whirl.png")
+display(Markdown(tables.whirl_history_table(wh)))
 
 # %% [markdown]
 # **Verdict: bouncing, then rolling at the bottom of the races. No forward and no backward
@@ -675,6 +497,8 @@ display(Markdown(
 # never gets near the whirl regime.
 
 # %%
+turns, h_norm, frac, psi_late = wh["turns"], wh["h_norm"], wh["contact_fraction"], wh["psi_settled_deg"]
+f_rock, f_pend = wh["rocking_hz"], wh["pendulum_hz"]
 assert np.all(np.abs(turns) < 0.25)                     # no whirl: a fraction of a turn in 1 s
 assert np.all(np.abs(h_norm) < 0.01)                    # << 1 (synchronous forward whirl)
 assert np.all(frac[:, :5].mean(axis=1) < 0.6)           # bouncing at first
@@ -696,21 +520,14 @@ assert abs(f_rock / f_pend - 1) < 0.05                  # rocking like a pendulu
 # the regime and the whirl speed over spin speed in the last half of each run.
 
 # %%
-seized_machine = dataclasses.replace(m, bearing=dataclasses.replace(b, inner_race_inertia_kg_m2=1.0))
-whirl_free, w_wf = simulate_timed(DropCase(mu_kinetic=0.3, t_end_s=0.3))
-whirl_seized, w_ws = simulate_timed(DropCase(machine=seized_machine, mu_kinetic=0.3, t_end_s=0.2))
-# the paper's own model choices on the reference drop (mu_k 0.1, free race): no gyroscopics, no damping
-paper_like, w_pl = simulate_timed(DropCase(t_end_s=0.3, gyroscopic=False, modal_damping_ratio=0.0))
-rows = []
-for name, r in (("free race, μ_k 0.3", whirl_free), ("seized race, μ_k 0.3", whirl_seized),
-                ("reference μ_k 0.1, no gyroscopics, no damping", paper_like)):
-    c = classify(r)
-    over18 = r.t[np.argmax(r.contact_force_N.max(axis=1) > 18e3)] if r.contact_force_N.max() > 18e3 else None
-    rows.append(f"| {name} | {' / '.join(c.label)} | {c.whirl_speed_ratio[0]:+.2f} / {c.whirl_speed_ratio[1]:+.2f} | "
-                f"{r.contact_force_N[:, 0].max() / 1e3:.1f} / {r.contact_force_N[:, 1].max() / 1e3:.1f} | "
-                f"{'—' if over18 is None else f'{over18 * 1e3:.1f} ms'} | {r.stopped or 'ran to the end'} |")
-display(Markdown("| drop | regime TDB1 / TDB2 | whirl speed / spin | max force [kN] | past 18 kN at | end |\n"
-                 "|---|---|---|---|---|---|\n" + "\n".join(rows)))
+seized_machine = dataclasses.replace(m, bearing=dataclasses.replace(m.bearing, inner_race_inertia_kg_m2=1.0))
+whirl_runs, _ = simulate_each({
+    "free race, μ_k 0.3": DropCase(mu_kinetic=0.3, t_end_s=0.3),
+    "seized race, μ_k 0.3": DropCase(machine=seized_machine, mu_kinetic=0.3, t_end_s=0.2),
+    # the paper's own model choices on the reference drop (mu_k 0.1, free race): no gyroscopics, no damping
+    "reference μ_k 0.1, no gyroscopics, no damping": DropCase(t_end_s=0.3, gyroscopic=False, modal_damping_ratio=0.0)})
+whirl_free, whirl_seized, paper_like = whirl_runs.values()
+display(Markdown(tables.whirl_runs(whirl_runs)))
 assert classify(whirl_free).label == ("backward_whirl", "backward_whirl")
 assert all(-0.5 < w < -0.3 for w in classify(whirl_free).whirl_speed_ratio)
 assert whirl_seized.stopped is not None and "air gap" in whirl_seized.stopped
@@ -727,18 +544,11 @@ assert paper_like.contact_force_N.max() > 1.2 * ref.contact_force_N.max()
 # rigid rotor:
 
 # %%
-lag_rows = []
-lag = {}
-for label, fields in (("flexible", {}), ("rigid, no gyroscopics, no damping",
-                                         dict(n_modes=2, gyroscopic=False, modal_damping_ratio=0.0))):
-    for dt in (1e-6, 1e-5, 5e-5, 1e-4):
-        r = simulate_lagged(DropCase(t_end_s=0.1, **fields), dt_s=dt)
-        lag[(label, dt)] = r
-        pk_l = r.stats["peak_contact_force_N"]
-        lag_rows.append(f"| {label} | {dt * 1e6:.0f} | {pk_l[0] / 1e3:.2f} / {pk_l[1] / 1e3:.2f} | "
-                        f"{r.stopped or 'ran to the end'} |")
-display(Markdown("| rotor | fixed step [µs] | peak force over 0.1 s [kN] | end |\n|---|---|---|---|\n"
-                 + "\n".join(lag_rows)))
+rigid_paper = dict(n_modes=2, gyroscopic=False, modal_damping_ratio=0.0)
+lag = {(label, dt): simulate_lagged(DropCase(t_end_s=0.1, **fields), dt_s=dt)
+       for label, fields in (("flexible", {}), ("rigid, no gyroscopics, no damping", rigid_paper))
+       for dt in (1e-6, 1e-5, 5e-5, 1e-4)}
+display(Markdown(tables.lagged(lag, 0.1)))
 # small steps converge to the adaptive engine's first-impact size; no step gives 100 kN-class forces
 assert max(lag[("flexible", 1e-6)].stats["peak_contact_force_N"]) < 2.5e3
 assert all(max(r.stats["peak_contact_force_N"]) < 1e5 for r in lag.values())
@@ -756,28 +566,14 @@ assert lag[("flexible", 1e-4)].stopped is not None          # beyond the explici
 # ## 6 · The numbers this notebook claims
 
 # %%
-claims = [
-    ("max y, TDB1 / TDB2 [mm]", f"{pk['max_y_TDB1_m'] * 1e3:.4f} / {pk['max_y_TDB2_m'] * 1e3:.4f}", "0.121 / 0.159"),
-    ("peak contact force over 1 s, TDB1 / TDB2 [kN]", f"{pk['peak_Fc_TDB1_N'] / 1e3:.2f} / {pk['peak_Fc_TDB2_N'] / 1e3:.2f}",
-     "121 / 103 (Fig. 10); 18.07 / 14.19 (Fig. 12); 18 070 = 1.807e7 N (Concl.)"),
-    ("first impact, TDB1 / TDB2 [kN]", f"{first[0] / 1e3:.2f} / {first[1] / 1e3:.2f}", "—"),
-    ("hand estimate ½ m_b v² into the series spring [kN]", f"{F_est[0] / 1e3:.2f} / {F_est[1] / 1e3:.2f}", "—"),
-    ("races rolling after [s]", f"{t_rolls[0]:.3f} / {t_rolls[1]:.3f}", "—"),
-    ("rotor speed after 1 s [rpm]", f"{rad_s_to_rpm(ref.rotor_speed_rad_s[-1]):.1f}", "—"),
-    ("whirl, reference drop", "none: bouncing, then rolling at the bottom", "none: erratic bouncing"),
-    ("whirl, μ_k 0.3 free race / seized race", "backward whirl (§5b)", "—"),
-    ("peak error, rtol 1e-5 vs 1e-7, first 30 ms", f"{100 * err_default:.3f} %", "—"),
-    ("wall time of the 1 s reference drop [s]", f"{wall_ref:.2f}", "—"),
-]
-display(Markdown("| quantity | ours | paper |\n|---|---|---|\n" + "\n".join(f"| {a} | {b_} | {c} |" for a, b_, c in claims)))
-for k in range(2):
-    y_max = pk[f"max_y_TDB{k + 1}_m"]
-    assert gap < y_max < gap + 15e-6                     # gap + penetration + ball-set deflection
-    assert y_max < gap + np.interp(2.5e3, F_tab, spring.compression_m)                       # consistent with the peak forces through the series spring
-    assert 1.2e3 < pk[f"peak_Fc_TDB{k + 1}_N"] < 3.0e3
+display(Markdown(tables.claims(ref, wall_ref, estimate_N=F_est, rolling_times=t_rolls, peak_error=err_default)))
+y_max, F_peak = per_tdb(pk, "max_y_{}_m"), per_tdb(pk, "peak_Fc_{}_N")
+assert np.all((gap < y_max) & (y_max < gap + 15e-6))           # gap + penetration + ball-set deflection
+# consistent with the peak forces through the series spring
+assert np.all(y_max < gap + np.interp(2.5e3, spring.force_N, spring.compression_m))
+assert np.all((1.2e3 < F_peak) & (F_peak < 3.0e3))
 assert ref.rotor_speed_rad_s[-1] < omega0 and ref.rotor_speed_rad_s[-1] > 0.99 * omega0
-total_wall = wall_ref + w_rig + w_flx + w_ph + sum(w for _, w in tol_runs.values()) + \
-    sum(w for _, w in mode_runs.values()) + sum(w for _, w in vreg_runs.values())
+total_wall = wall_ref + w_rig + w_flx + sum(w for walls in (ph_wall, tol_wall, mode_wall, vreg_wall) for w in walls.values())
 print(f"simulation wall time in this notebook: {total_wall:.1f} s")
 
 # %% [markdown]
