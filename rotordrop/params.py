@@ -46,6 +46,32 @@ def _nonneg(owner, name, value, hi, hint=""):
     return check_real(owner, name, value, 0.0, hi, hint=hint)
 
 
+def _in_range(obj, name, lo=-math.inf, hi=math.inf, **kw):
+    """``check_real`` of the field ``name`` of the dataclass ``obj``: the field is named once, its
+    owner in the error is the class (``ContactParams.mu_static = ...``)."""
+    return check_real(type(obj).__name__, name, getattr(obj, name), lo, hi, **kw)
+
+
+def _positive(obj, name, hi, hint=MM):
+    """The field ``name`` of ``obj`` in (0, hi] (:func:`_in_range`)."""
+    return _in_range(obj, name, 0.0, hi, lo_open=True, hint=hint)
+
+
+def _non_negative(obj, name, hi, hint=""):
+    """The field ``name`` of ``obj`` in [0, hi] (:func:`_in_range`)."""
+    return _in_range(obj, name, 0.0, hi, hint=hint)
+
+
+def _integer(obj, name, lo, hi):
+    """``check_int`` of the field ``name`` of ``obj``."""
+    return check_int(type(obj).__name__, name, getattr(obj, name), lo, hi)
+
+
+def _one_of(obj, name, choices):
+    """``check_choice`` of the field ``name`` of ``obj``."""
+    return check_choice(type(obj).__name__, name, getattr(obj, name), choices)
+
+
 def _check_sequence(owner, name, value, form="a list"):
     if isinstance(value, (str, bytes, dict)) or not isinstance(value, (list, tuple)):
         raise ValueError(f"{owner}.{name} = {value!r} must be {form}")
@@ -102,9 +128,9 @@ class Material:
     name: str = "steel"
 
     def __post_init__(self):
-        check_real("Material", "E", self.E, 1e8, 2e12)
-        check_real("Material", "nu", self.nu, 0.0, 0.5, lo_open=True, hi_open=True)
-        check_real("Material", "rho", self.rho, 100.0, 30000.0)
+        _in_range(self, "E", 1e8, 2e12)
+        _in_range(self, "nu", 0.0, 0.5, lo_open=True, hi_open=True)
+        _in_range(self, "rho", 100.0, 30000.0)
 
     @property
     def G(self) -> float:
@@ -126,10 +152,10 @@ class DiskParams:
         for name in ("name", "source"):
             if not isinstance(getattr(self, name), str):
                 raise ValueError(f"DiskParams.{name} = {getattr(self, name)!r} must be a string")
-        check_int("DiskParams", "node", self.node, 0, 10_000)
-        _pos("DiskParams", "mass_kg", self.mass_kg, 1e4, hint="")
-        _nonneg("DiskParams", "Id_kg_m2", self.Id_kg_m2, 1e3)
-        _nonneg("DiskParams", "Ip_kg_m2", self.Ip_kg_m2, 1e3)
+        _integer(self, "node", 0, 10_000)
+        _positive(self, "mass_kg", 1e4, hint="")
+        _non_negative(self, "Id_kg_m2", 1e3)
+        _non_negative(self, "Ip_kg_m2", 1e3)
 
 
 @dataclass(frozen=True)
@@ -150,8 +176,8 @@ class RotorParams:
 
     def __post_init__(self):
         o = "RotorParams"
-        _pos(o, "length_m", self.length_m, 20.0)
-        check_int(o, "n_elements", self.n_elements, 1, 2000)
+        _positive(self, "length_m", 20.0)
+        _integer(self, "n_elements", 1, 2000)
         for name in ("sections_m", "tdb_nodes", "amb_nodes", "disks"):
             _check_sequence(o, name, getattr(self, name))
         for i, sec in enumerate(self.sections_m):
@@ -185,12 +211,12 @@ class RotorParams:
             if not isinstance(d, DiskParams):
                 raise ValueError(f"{o}.disks[{k}] = {d!r} must be a DiskParams")
             check_int(o, f"disks[{k}].node", d.node, 0, n_nodes - 1)
-        _pos(o, "mass_kg", self.mass_kg, 1e5, hint="")
-        _pos(o, "transverse_inertia_kg_m2", self.transverse_inertia_kg_m2, 1e5, hint="")
-        _pos(o, "shaft_radius_at_tdb_m", self.shaft_radius_at_tdb_m, 1.0)
-        check_real(o, "modal_damping_ratio", self.modal_damping_ratio, 0.0, 1.0, hi_open=True)
-        _nonneg(o, "amb_stiffness_N_m", self.amb_stiffness_N_m, 1e12)
-        _nonneg(o, "amb_damping_N_s_m", self.amb_damping_N_s_m, 1e9)
+        _positive(self, "mass_kg", 1e5, hint="")
+        _positive(self, "transverse_inertia_kg_m2", 1e5, hint="")
+        _positive(self, "shaft_radius_at_tdb_m", 1.0)
+        _in_range(self, "modal_damping_ratio", 0.0, 1.0, hi_open=True)
+        _non_negative(self, "amb_stiffness_N_m", 1e12)
+        _non_negative(self, "amb_damping_N_s_m", 1e9)
         for k, node in enumerate(self.tdb_nodes):
             radii = {self.element_outer_diameters_m[e] / 2 for e in (node - 1, node)
                      if 0 <= e < self.n_elements}
@@ -222,12 +248,11 @@ class OperationParams:
     amb_air_gap_m: float = 2.0e-4
 
     def __post_init__(self):
-        o = "OperationParams"
-        _nonneg(o, "speed_rpm", self.speed_rpm, 2e5)
-        _nonneg(o, "eccentricity_m", self.eccentricity_m, 1e-3, hint=MM)
-        check_real(o, "air_gap_m", self.air_gap_m, 0.0, 5e-3, lo_open=True, hint=MM)
-        check_real(o, "amb_air_gap_m", self.amb_air_gap_m, self.air_gap_m, 1e-2, lo_open=True,
-                   hint="the magnetic bearing's air gap must exceed the touchdown-bearing gap air_gap_m; is it in mm?")
+        _non_negative(self, "speed_rpm", 2e5)
+        _non_negative(self, "eccentricity_m", 1e-3, hint=MM)
+        _in_range(self, "air_gap_m", 0.0, 5e-3, lo_open=True, hint=MM)
+        _in_range(self, "amb_air_gap_m", self.air_gap_m, 1e-2, lo_open=True,
+                  hint="the magnetic bearing's air gap must exceed the touchdown-bearing gap air_gap_m; is it in mm?")
 
 
 @dataclass(frozen=True)
@@ -240,13 +265,12 @@ class ContactParams:
     slip_velocity_reg_m_s: float
 
     def __post_init__(self):
-        o = "ContactParams"
-        check_real(o, "E_Pa", self.E_Pa, 1e8, 2e12)
-        _pos(o, "contact_length_m", self.contact_length_m, 1.0)
-        check_real(o, "mu_kinetic", self.mu_kinetic, 0.0, 2.0)
-        check_real(o, "mu_static", self.mu_static, self.mu_kinetic, 2.0,
-                   hint="static friction must be at least mu_kinetic")
-        check_real(o, "slip_velocity_reg_m_s", self.slip_velocity_reg_m_s, 0.0, 10.0, lo_open=True)
+        _in_range(self, "E_Pa", 1e8, 2e12)
+        _positive(self, "contact_length_m", 1.0)
+        _in_range(self, "mu_kinetic", 0.0, 2.0)
+        _in_range(self, "mu_static", self.mu_kinetic, 2.0,
+                  hint="static friction must be at least mu_kinetic")
+        _in_range(self, "slip_velocity_reg_m_s", 0.0, 10.0, lo_open=True)
 
 
 @dataclass(frozen=True)
@@ -276,38 +300,36 @@ class BearingParams:
     static_contact_stress_limit_Pa: float = 4.2e9
 
     def __post_init__(self):
-        o = "BearingParams"
-        ri = _pos(o, "inner_race_radius_m", self.inner_race_radius_m, 1.0)
-        check_real(o, "outer_race_radius_m", self.outer_race_radius_m, ri, 1.0, lo_open=True,
-                   hint="must exceed inner_race_radius_m; is it in mm?")
-        check_int(o, "n_balls", self.n_balls, 3, 200)
-        db = _pos(o, "ball_diameter_m", self.ball_diameter_m, 0.2)
-        check_real(o, "pitch_diameter_m", self.pitch_diameter_m, 2 * ri + db,
-                   2 * self.outer_race_radius_m - db, hint="balls must fit between bore and outside diameter")
+        ri = _positive(self, "inner_race_radius_m", 1.0)
+        _in_range(self, "outer_race_radius_m", ri, 1.0, lo_open=True,
+                  hint="must exceed inner_race_radius_m; is it in mm?")
+        _integer(self, "n_balls", 3, 200)
+        db = _positive(self, "ball_diameter_m", 0.2)
+        _in_range(self, "pitch_diameter_m", 2 * ri + db,
+                  2 * self.outer_race_radius_m - db, hint="balls must fit between bore and outside diameter")
         for name in ("inner_conformity", "outer_conformity"):
-            check_real(o, name, getattr(self, name), 0.5, 1.0, lo_open=True,
-                       hint="groove radius / ball diameter must exceed 0.5")
+            _in_range(self, name, 0.5, 1.0, lo_open=True, hint="groove radius / ball diameter must exceed 0.5")
         pitch_circle = math.pi * self.pitch_diameter_m
         if self.n_balls * db >= pitch_circle:
-            raise ValueError(f"{o}.n_balls = {self.n_balls}: {self.n_balls} balls of {db} m do not fit on "
+            raise ValueError(f"BearingParams.n_balls = {self.n_balls}: {self.n_balls} balls of {db} m do not fit on "
                              f"the pitch circle of {pitch_circle:.4g} m (need n_balls * ball_diameter_m < pi * pitch_diameter_m)")
-        check_real(o, "contact_angle_deg", self.contact_angle_deg, 0.0, 45.0)
-        _nonneg(o, "radial_clearance_m", self.radial_clearance_m, 1e-3, hint=MM)
-        _pos(o, "width_m", self.width_m, 0.5)
+        _in_range(self, "contact_angle_deg", 0.0, 45.0)
+        _non_negative(self, "radial_clearance_m", 1e-3, hint=MM)
+        _positive(self, "width_m", 0.5)
         for name in ("E_race_Pa", "E_ball_Pa"):
-            check_real(o, name, getattr(self, name), 1e8, 2e12)
+            _in_range(self, name, 1e8, 2e12)
         for name in ("nu_race", "nu_ball"):
-            check_real(o, name, getattr(self, name), 0.0, 0.5, lo_open=True, hi_open=True)
-        _pos(o, "stiffness_N_m", self.stiffness_N_m, 1e13, hint="")
-        _pos(o, "inner_race_mass_kg", self.inner_race_mass_kg, 100.0, hint="")
-        _pos(o, "inner_race_inertia_kg_m2", self.inner_race_inertia_kg_m2, 1.0, hint="")
-        _nonneg(o, "inner_ring_inertia_kg_m2", self.inner_ring_inertia_kg_m2, 1.0, hint="")
-        _nonneg(o, "ball_density_kg_m3", self.ball_density_kg_m3, 25e3, hint="steel is 7850, silicon nitride 3200")
-        _nonneg(o, "cage_mass_kg", self.cage_mass_kg, 10.0, hint="is it in g?")
-        check_real(o, "static_contact_stress_limit_Pa", self.static_contact_stress_limit_Pa, 1e8, 2e10, lo_open=True,
-                   hint="ISO 76 uses 4.2e9 Pa for radial ball bearings")
-        check_real(o, "race_centering_stiffness_N_m", self.race_centering_stiffness_N_m, 0.0, 1e7,
-                   hint="a weak numerical centring, far below the ball-set stiffness")
+            _in_range(self, name, 0.0, 0.5, lo_open=True, hi_open=True)
+        _positive(self, "stiffness_N_m", 1e13, hint="")
+        _positive(self, "inner_race_mass_kg", 100.0, hint="")
+        _positive(self, "inner_race_inertia_kg_m2", 1.0, hint="")
+        _non_negative(self, "inner_ring_inertia_kg_m2", 1.0, hint="")
+        _non_negative(self, "ball_density_kg_m3", 25e3, hint="steel is 7850, silicon nitride 3200")
+        _non_negative(self, "cage_mass_kg", 10.0, hint="is it in g?")
+        _in_range(self, "static_contact_stress_limit_Pa", 1e8, 2e10, lo_open=True,
+                  hint="ISO 76 uses 4.2e9 Pa for radial ball bearings")
+        _in_range(self, "race_centering_stiffness_N_m", 0.0, 1e7,
+                  hint="a weak numerical centring, far below the ball-set stiffness")
 
 
 @dataclass(frozen=True)
@@ -336,35 +358,35 @@ class ThrustParams:
 
     def __post_init__(self):
         o = "ThrustParams"
-        check_real(o, "core_rotation_factor", self.core_rotation_factor, 0.0, 1.0)
-        ps = _pos(o, "suction_pressure_Pa", self.suction_pressure_Pa, 1e9, hint="")
-        check_real(o, "discharge_pressure_Pa", self.discharge_pressure_Pa, ps, 1e9,
-                   hint="the impeller cannot lower the pressure: at least suction_pressure_Pa")
-        _pos(o, "density_kg_m3", self.density_kg_m3, 3e4, hint="")
-        _nonneg(o, "mass_flow_kg_s", self.mass_flow_kg_s, 1e4)
-        check_choice(o, "pressure_model", self.pressure_model, {"fixed", "affinity"})
-        _pos(o, "reference_speed_rpm", self.reference_speed_rpm, 2e5, hint="")
-        rd = _pos(o, "tip_radius_m", self.tip_radius_m, 2.0)
-        rs = check_real(o, "shaft_radius_m", self.shaft_radius_m, 0.0, rd, lo_open=True, hi_open=True,
-                        hint="must be positive and below tip_radius_m; is it in mm?")
-        re = check_real(o, "eye_radius_m", self.eye_radius_m, rs, rd, lo_open=True, hi_open=True,
-                        hint="must lie between shaft_radius_m and tip_radius_m")
-        check_real(o, "shroud_seal_radius_m", self.shroud_seal_radius_m, re, rd,
-                   hint="the eye seal lies between eye_radius_m and tip_radius_m")
-        rh = check_real(o, "hub_seal_radius_m", self.hub_seal_radius_m, rs, rd,
-                        hint="must lie between shaft_radius_m and tip_radius_m")
-        check_real(o, "balance_piston_diameter_m", self.balance_piston_diameter_m, 2.0 * rh, 4.0,
-                   lo_open=True, hint="must exceed the hub seal diameter 2 * hub_seal_radius_m")
+        _in_range(self, "core_rotation_factor", 0.0, 1.0)
+        ps = _positive(self, "suction_pressure_Pa", 1e9, hint="")
+        _in_range(self, "discharge_pressure_Pa", ps, 1e9,
+                  hint="the impeller cannot lower the pressure: at least suction_pressure_Pa")
+        _positive(self, "density_kg_m3", 3e4, hint="")
+        _non_negative(self, "mass_flow_kg_s", 1e4)
+        _one_of(self, "pressure_model", {"fixed", "affinity"})
+        _positive(self, "reference_speed_rpm", 2e5, hint="")
+        rd = _positive(self, "tip_radius_m", 2.0)
+        rs = _in_range(self, "shaft_radius_m", 0.0, rd, lo_open=True, hi_open=True,
+                       hint="must be positive and below tip_radius_m; is it in mm?")
+        re = _in_range(self, "eye_radius_m", rs, rd, lo_open=True, hi_open=True,
+                       hint="must lie between shaft_radius_m and tip_radius_m")
+        _in_range(self, "shroud_seal_radius_m", re, rd,
+                  hint="the eye seal lies between eye_radius_m and tip_radius_m")
+        rh = _in_range(self, "hub_seal_radius_m", rs, rd,
+                       hint="must lie between shaft_radius_m and tip_radius_m")
+        _in_range(self, "balance_piston_diameter_m", 2.0 * rh, 4.0,
+                  lo_open=True, hint="must exceed the hub seal diameter 2 * hub_seal_radius_m")
         if not isinstance(self.balance_piston, bool):
             raise ValueError(f"{o}.balance_piston = {self.balance_piston!r} must be true or false")
-        check_real(o, "shroud_angle_deg", self.shroud_angle_deg, 0.0, 90.0, hi_open=True,
-                   hint="angle between the face normal and the axis; 90 deg would have no axial area")
-        check_real(o, "discharge_axial_velocity_m_s", self.discharge_axial_velocity_m_s, -1e3, 1e3)
-        _pos(o, "axial_gap_m", self.axial_gap_m, 5e-3)
-        r1 = _pos(o, "axial_contact_inner_radius_m", self.axial_contact_inner_radius_m, 1.0)
-        check_real(o, "axial_contact_outer_radius_m", self.axial_contact_outer_radius_m, r1, 1.0,
-                   lo_open=True, hint="must exceed axial_contact_inner_radius_m")
-        _nonneg(o, "axial_damping_N_s_m", self.axial_damping_N_s_m, 1e9)
+        _in_range(self, "shroud_angle_deg", 0.0, 90.0, hi_open=True,
+                  hint="angle between the face normal and the axis; 90 deg would have no axial area")
+        _in_range(self, "discharge_axial_velocity_m_s", -1e3, 1e3)
+        _positive(self, "axial_gap_m", 5e-3)
+        r1 = _positive(self, "axial_contact_inner_radius_m", 1.0)
+        _in_range(self, "axial_contact_outer_radius_m", r1, 1.0,
+                  lo_open=True, hint="must exceed axial_contact_inner_radius_m")
+        _non_negative(self, "axial_damping_N_s_m", 1e9)
 
 
 @dataclass(frozen=True)
@@ -377,11 +399,11 @@ class LifeParams:
     radial_load_source: str
 
     def __post_init__(self):
-        _nonneg("LifeParams", "load_rating_N", self.load_rating_N, 1e9)
-        check_real("LifeParams", "life_exponent", self.life_exponent, 1.0, 10.0)
-        check_real("LifeParams", "rating_factor_bm", self.rating_factor_bm, 0.5, 2.0)
-        check_int("LifeParams", "axial_load_tdb", self.axial_load_tdb, 0, 1)
-        check_choice("LifeParams", "radial_load_source", self.radial_load_source, {"contact", "ball_set"})
+        _non_negative(self, "load_rating_N", 1e9)
+        _in_range(self, "life_exponent", 1.0, 10.0)
+        _in_range(self, "rating_factor_bm", 0.5, 2.0)
+        _integer(self, "axial_load_tdb", 0, 1)
+        _one_of(self, "radial_load_source", {"contact", "ball_set"})
 
 
 @dataclass(frozen=True)
@@ -399,15 +421,14 @@ class ToleranceRing:
     damping_ratio_max: float
 
     def __post_init__(self):
-        o = "ToleranceRing"
-        _pos(o, "diameter_m", self.diameter_m, 2.0)
-        _pos(o, "width_m", self.width_m, 1.0)
-        _pos(o, "pitch_m", self.pitch_m, 0.5)
-        _pos(o, "thickness_m", self.thickness_m, 0.05)
-        check_real(o, "E_spring_Pa", self.E_spring_Pa, 1e8, 2e12)
-        _pos(o, "mass_kg", self.mass_kg, 1e3, hint="")
-        check_real(o, "damping_ratio_min", self.damping_ratio_min, 0.0, 1.0)
-        check_real(o, "damping_ratio_max", self.damping_ratio_max, self.damping_ratio_min, 1.0)
+        _positive(self, "diameter_m", 2.0)
+        _positive(self, "width_m", 1.0)
+        _positive(self, "pitch_m", 0.5)
+        _positive(self, "thickness_m", 0.05)
+        _in_range(self, "E_spring_Pa", 1e8, 2e12)
+        _positive(self, "mass_kg", 1e3, hint="")
+        _in_range(self, "damping_ratio_min", 0.0, 1.0)
+        _in_range(self, "damping_ratio_max", self.damping_ratio_min, 1.0)
 
 
 @dataclass(frozen=True)
@@ -427,7 +448,7 @@ class SupportConfig:
 
     def __post_init__(self):
         o = f"SupportConfig[{self.name}]"
-        check_choice(o, "kind", self.kind, {"rigid", "ring"})
+        _one_of(self, "kind", {"rigid", "ring"})
         if not isinstance(self.source, str):
             raise ValueError(f"{o}.source = {self.source!r} must be a string")
         if self.ring is not None and not isinstance(self.ring, str):
@@ -444,12 +465,12 @@ class SupportConfig:
             if (self.ring is None) == (self.stiffness_N_m is None):
                 raise ValueError(f"{o}: give exactly one of ring or stiffness_N_m")
             if self.stiffness_N_m is not None:
-                _pos(o, "stiffness_N_m", self.stiffness_N_m, 1e12, hint="")
+                _positive(self, "stiffness_N_m", 1e12, hint="")
                 if self.moving_mass_kg is None:
                     raise ValueError(f"{o}.moving_mass_kg must be given with stiffness_N_m")
-            check_real(o, "damping_ratio", self.damping_ratio, 0.0, 1.0)
+            _in_range(self, "damping_ratio", 0.0, 1.0)
             if self.moving_mass_kg is not None:
-                _pos(o, "moving_mass_kg", self.moving_mass_kg, 1e3, hint="")
+                _positive(self, "moving_mass_kg", 1e3, hint="")
 
 
 @dataclass(frozen=True)
