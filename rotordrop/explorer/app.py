@@ -107,8 +107,8 @@ class Explorer:
         self.time_on.observe(self._time_changed, names="value")
         self.time_ms.observe(self._time_changed, names="value")
         self.play.observe(self._play_step, names="value")
-        for k, b in self.buttons.items():
-            b.on_click(getattr(self, f"_on_{k}"))
+        for k, button in self.buttons.items():
+            button.on_click(getattr(self, f"_on_{k}"))
         left = w.VBox([self.preset, *[c[k] for k in ("speed_rpm", "mu_kinetic", "support", *RING_SLIDERS,
                                                       "air_gap_um", "eccentricity_um", "drop_phase_deg", "t_end_s")],
                        *[c[k] for k in TOGGLES], w.HBox([self.time_on, self.play]), self.time_ms])
@@ -167,23 +167,29 @@ class Explorer:
         if self.result is not None:
             self._draw()
 
-    def _on_pin(self, _b=None):
-        if self.result is None:
-            self.message.value = _says("error", "Nothing to pin: the current setting has no result.")
+    def _missing(self, value, why: str, where=None) -> bool:
+        """True, with ``why`` shown as an error (in ``where``, default the message line), when a
+        button has nothing to act on (``value`` is None)."""
+        if value is not None:
+            return False
+        (where or self.message).value = _says("error", why)
+        return True
+
+    def _on_pin(self, _button=None):
+        if self._missing(self.result, "Nothing to pin: the current setting has no result."):
             return
         self.pinned = {"case": self.case, "result": self.result, "numbers": self.numbers, "values": self.values}
         self._show_compare()
         self._draw()
 
-    def _on_unpin(self, _b=None):
+    def _on_unpin(self, _button=None):
         self.pinned = None
         self.compare_html.value = ""
         if self.result is not None:
             self._draw()
 
-    def _on_band(self, _b=None):
-        if self.case is None:
-            self.message.value = _says("error", "No phase band: the current setting does not run.")
+    def _on_band(self, _button=None):
+        if self._missing(self.case, "No phase band: the current setting does not run."):
             return
         cases = readout.band_cases(self.case, self.band_size)
         self.progress.layout.display, self.progress.value, self.progress.max = "", 0, len(cases)
@@ -200,9 +206,8 @@ class Explorer:
         self.status.value = f"phase band: {len(cases)} drops in {time.perf_counter() - t0:.1f} s wall"
         self._draw()
 
-    def _on_export(self, _b=None):
-        if self.result is None:
-            self.export_html.value = _says("error", "Nothing to export: the current setting has no result.")
+    def _on_export(self, _button=None):
+        if self._missing(self.result, "Nothing to export: the current setting has no result.", self.export_html):
             return
         d = self.out_dir / f"case_{case_key(self.case)[:10]}"
         d.mkdir(parents=True, exist_ok=True)
