@@ -34,10 +34,10 @@ The kernel function ``ball_set_force_stiffness`` is plain scalar Python on ``mat
 else validates its input.
 
 >>> from rotordrop.params import load_machine
->>> b = load_machine().bearing
->>> round(ball_set_stiffness_constant(b) / 1e9, 3)        # k_rb in 1e9 N/m^1.5
+>>> brg = load_machine().bearing
+>>> round(ball_set_stiffness_constant(brg) / 1e9, 3)        # k_rb in 1e9 N/m^1.5
 11.048
->>> round(linearised_radial_stiffness(b, 157.0) / 1e8, 3)  # Table 3: K_b = 1.32e8 N/m
+>>> round(linearised_radial_stiffness(brg, 157.0) / 1e8, 3)  # Table 3: K_b = 1.32e8 N/m
 1.352
 """
 from __future__ import annotations
@@ -236,9 +236,9 @@ def max_contact_pressure(ball_load_N, bearing, inner=True):
     stressed one (smaller conformity, convex race).
 
     >>> from rotordrop.params import load_machine
-    >>> b = load_machine().bearing
-    >>> p1, p8 = max_contact_pressure(1000.0, b), max_contact_pressure(8000.0, b)
-    >>> round(p8 / p1, 12), max_contact_pressure(1000.0, b, inner=False) < p1     # p ~ Q^(1/3)
+    >>> brg = load_machine().bearing
+    >>> p1, p8 = max_contact_pressure(1000.0, brg), max_contact_pressure(8000.0, brg)
+    >>> round(p8 / p1, 12), max_contact_pressure(1000.0, brg, inner=False) < p1     # p ~ Q^(1/3)
     (2.0, True)
     """
     check_real("max_contact_pressure", "ball_load_N", ball_load_N, 0.0, 1e9)
@@ -262,9 +262,9 @@ def static_limit_ball_load(bearing) -> float:
     A ball load above ``Q0`` dents the raceway permanently (a static overload, flagged by the drop).
 
     >>> from rotordrop.params import load_machine
-    >>> b = load_machine().bearing
-    >>> q0 = static_limit_ball_load(b)
-    >>> round(max_contact_pressure(q0, b) / 4.2e9, 9)
+    >>> brg = load_machine().bearing
+    >>> q0 = static_limit_ball_load(brg)
+    >>> round(max_contact_pressure(q0, brg) / 4.2e9, 9)
     1.0
     """
     return 1000.0 * (bearing.static_contact_stress_limit_Pa / max_contact_pressure(1000.0, bearing)) ** 3
@@ -464,9 +464,9 @@ def load_for_stiffness(bearing, stiffness_N_m, lo_N=20.0, hi_N=2000.0):
     a stiffness outside ``[K(lo_N), K(hi_N)]`` is an error naming that range.
 
     >>> from rotordrop.params import load_machine
-    >>> b = load_machine().bearing
-    >>> w = load_for_stiffness(b, 1.32e8)
-    >>> round(w), round(linearised_radial_stiffness(b, w) / 1.32e8, 9)
+    >>> brg = load_machine().bearing
+    >>> w = load_for_stiffness(brg, 1.32e8)
+    >>> round(w), round(linearised_radial_stiffness(brg, w) / 1.32e8, 9)
     (146, 1.0)
     """
     k_lo, k_hi = linearised_radial_stiffness(bearing, lo_N), linearised_radial_stiffness(bearing, hi_N)

@@ -339,10 +339,10 @@ def spin_energy_and_rating(machine, polar_inertia_kg_m2: float) -> str:
     | spin energy of the rotor $\\tfrac12 J_p\\Omega_0^2$ [kJ] | 88.8 |
     """
     from .units import rpm_to_rad_s
-    b = machine.bearing
+    brg = machine.bearing
     omega0 = rpm_to_rad_s(machine.operation.speed_rpm)
     I_r = machine.rotor.transverse_inertia_kg_m2
-    C = dynamic_load_rating(b.n_balls, b.ball_diameter_m, b.pitch_diameter_m)
+    C = dynamic_load_rating(brg.n_balls, brg.ball_diameter_m, brg.pitch_diameter_m)
     return markdown_table(["quantity", "value"], [
         ("spin energy of the rotor $\\tfrac12 J_p\\Omega_0^2$ [kJ]", f"{0.5 * polar_inertia_kg_m2 * omega0 ** 2 / 1e3:.1f}"),
         (f"the same with Table 2's $I_r$ = {I_r:g} kg m² read as polar [MJ]", f"{0.5 * I_r * omega0 ** 2 / 1e6:.2f}"),

@@ -68,8 +68,8 @@ def format_table(rows) -> str:
             return "-"
         return f"{v:.4g}" if isinstance(v, float) else str(v)
     body = [[cell(r, c) for c in cols] for r in rows]
-    width = [max(len(c), *(len(b[i]) for b in body)) if body else len(c) for i, c in enumerate(cols)]
+    width = [max(len(c), *(len(row[i]) for row in body)) if body else len(c) for i, c in enumerate(cols)]
     lines = ["  ".join(c.ljust(w) for c, w in zip(cols, width))]
-    lines += ["  ".join(x.ljust(w) for x, w in zip(b, width)) for b in body]
+    lines += ["  ".join(x.ljust(w) for x, w in zip(row, width)) for row in body]
     lines += [f"  {r['key']}: {r['error']}" for r in rows if r.get("error")]
     return "\n".join(lines)

@@ -41,9 +41,9 @@ def test_iso281_rating_between_grid_points_and_the_two_ball_size_forms():
 def test_machine_rating_uses_the_catalogue_value_when_given():
     m = load_machine()
     iso = L.bearing_load_rating(m.bearing, m.life)
-    b = m.bearing
-    x = b.ball_diameter_m / b.pitch_diameter_m
-    assert iso == pytest.approx(1.3 * L.fc_factor(x) * b.n_balls ** (2 / 3) * (b.ball_diameter_m * 1e3) ** 1.8)
+    brg = m.bearing
+    x = brg.ball_diameter_m / brg.pitch_diameter_m
+    assert iso == pytest.approx(1.3 * L.fc_factor(x) * brg.n_balls ** (2 / 3) * (brg.ball_diameter_m * 1e3) ** 1.8)
     cat = dataclasses.replace(m.life, load_rating_N=5.0e4)
     assert L.bearing_load_rating(m.bearing, cat) == 5.0e4
 

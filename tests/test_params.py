@@ -71,9 +71,9 @@ def test_node_outside_the_mesh_and_inconsistent_geometry_are_refused():
 
 
 def test_gap_must_be_positive_and_consistent():
-    b = dataclasses.replace(MACHINE.bearing, inner_race_radius_m=0.0299)
+    brg = dataclasses.replace(MACHINE.bearing, inner_race_radius_m=0.0299)
     with pytest.raises(ValueError, match="air gap"):
-        dataclasses.replace(MACHINE, bearing=b)
+        dataclasses.replace(MACHINE, bearing=brg)
     with pytest.raises(ValueError, match="air_gap_m"):
         dataclasses.replace(MACHINE, operation=dataclasses.replace(MACHINE.operation, air_gap_m=2e-4))
 

@@ -156,13 +156,13 @@ def series_spring(machine, force_N=None) -> SeriesSpring:
     >>> round(float(s.penetration_m[0]) * 1e6, 2), round(float(s.ball_deflection_m[0]) * 1e6, 2)
     (2.25, 5.99)
     """
-    b = machine.bearing
+    brg = machine.bearing
     F = SPRING_TABLE_N if force_N is None else np.asarray(force_N, dtype=float)
     dc = contact.penetration_for_force(F, *_contact_args(machine))
-    db = -np.array([bearing.static_deflection(b, float(f))[1] for f in F])
+    db = -np.array([bearing.static_deflection(brg, float(f))[1] for f in F])
     V = (contact_potential_energy(dc, *_contact_args(machine))
-         + ball_set_potential_energy(np.zeros_like(db), -db, bearing.SYMMETRIC_CAGE_ANGLE, b.n_balls,
-                                     bearing.ball_set_stiffness_constant(b), b.radial_clearance_m))
+         + ball_set_potential_energy(np.zeros_like(db), -db, bearing.SYMMETRIC_CAGE_ANGLE, brg.n_balls,
+                                     bearing.ball_set_stiffness_constant(brg), brg.radial_clearance_m))
     return SeriesSpring(F, dc, db, V)
 
 
@@ -207,12 +207,12 @@ def force_requirement(machine, force_N: float, spring=None) -> dict:
     >>> round(r["energy_J"], 2)
     0.42
     """
-    b = machine.bearing
+    brg = machine.bearing
     s = series_spring(machine) if spring is None else spring
     dc = float(contact.penetration_for_force(force_N, *_contact_args(machine)))
-    db = -bearing.static_deflection(b, force_N)[1]
-    q = bearing.ball_loads(0.0, -db, bearing.SYMMETRIC_CAGE_ANGLE, b.n_balls,
-                           bearing.ball_set_stiffness_constant(b), b.radial_clearance_m)[1].max()
+    db = -bearing.static_deflection(brg, force_N)[1]
+    q = bearing.ball_loads(0.0, -db, bearing.SYMMETRIC_CAGE_ANGLE, brg.n_balls,
+                           bearing.ball_set_stiffness_constant(brg), brg.radial_clearance_m)[1].max()
     return {"penetration_m": dc, "ball_deflection_m": db, "largest_ball_load_N": float(q),
             "energy_J": float(np.interp(force_N, s.force_N, s.energy_J))}
 
@@ -263,7 +263,7 @@ def method_scales(machine, n_modes: int, rotor=None, high_force_N: float = 2000.
     (True, 380.0)
     """
     rotor = Rotor.from_machine(machine) if rotor is None else rotor
-    b = machine.bearing
+    brg = machine.bearing
     gap = machine.operation.air_gap_m
     R_s = machine.rotor.shaft_radius_at_tdb_m
     R_i = R_s + gap
@@ -273,11 +273,11 @@ def method_scales(machine, n_modes: int, rotor=None, high_force_N: float = 2000.
     k_series = {}
     for F in (W_b[0], high_force_N):
         kc = contact.normal_force_derivative(contact.penetration_for_force(F, *args), *args)
-        kb = bearing.linearised_radial_stiffness(b, F)
+        kb = bearing.linearised_radial_stiffness(brg, F)
         k_series[F] = (kc, kb, 1 / (1 / kc + 1 / kb))
     # the race sits between two springs to (much heavier) shaft and outer race: in parallel on it
-    f_race = {F: math.sqrt((k[0] + k[1]) / b.inner_race_mass_kg) / (2 * math.pi) for F, k in k_series.items()}
-    lam = {v: R_i ** 2 * machine.contact.mu_static * W_b[0] / (b.inner_race_inertia_kg_m2 * v)
+    f_race = {F: math.sqrt((k[0] + k[1]) / brg.inner_race_mass_kg) / (2 * math.pi) for F, k in k_series.items()}
+    lam = {v: R_i ** 2 * machine.contact.mu_static * W_b[0] / (brg.inner_race_inertia_kg_m2 * v)
            for v in STICK_BANDS_M_S}
     return {"free_free_hz": ff, "static_load_N": W_b, "mass_share_kg": m_b, "k_series": k_series,
             "race_ring_hz": f_race,

@@ -5,8 +5,8 @@
 is re-exported here for scripts that import it from ``rotordrop.fe.modal``.
 
 >>> from rotordrop.fe import textbook_rotor
->>> b = modal_reduction(textbook_rotor(), 3)
->>> b.phi.shape
+>>> basis = modal_reduction(textbook_rotor(), 3)
+>>> basis.phi.shape
 (28, 6)
 """
 from __future__ import annotations
@@ -81,13 +81,13 @@ def modal_convergence(rotor: Rotor, n_values, nodes, support_stiffness_N_m: floa
     ref_f = planar_frequencies(supported)[:n_frequencies] / (2 * np.pi)
     freqs, comps = [], []
     for n in n_values:
-        b = modal_reduction(rotor, int(n), residual_nodes=residual_nodes)
-        comps.append((b.phi @ np.linalg.solve(b.K - w2 * b.M, b.phi.T @ F))[rows])
-        Kr = b.K.copy()
+        basis = modal_reduction(rotor, int(n), residual_nodes=residual_nodes)
+        comps.append((basis.phi @ np.linalg.solve(basis.K - w2 * basis.M, basis.phi.T @ F))[rows])
+        Kr = basis.K.copy()
         for node in nodes:
-            rx, ry = b.translation_rows(node)
+            rx, ry = basis.translation_rows(node)
             Kr += k * (np.outer(rx, rx) + np.outer(ry, ry))
-        m = b.n_modes_per_plane                        # y-plane block holds one plane's modes
+        m = basis.n_modes_per_plane                        # y-plane block holds one plane's modes
         w = np.sqrt(np.clip(sla.eigh(Kr[m:, m:], eigvals_only=True), 0.0, None)) / (2 * np.pi)
         freqs.append(np.pad(w[:n_frequencies], (0, max(0, n_frequencies - len(w))),
                             constant_values=np.nan))

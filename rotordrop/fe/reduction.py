@@ -16,8 +16,8 @@ nodes exact and brings the supported frequencies and TDB receptances to < 1e-4 (
 0.7-4 %). ``modal_convergence`` is the check (notebook 01, ``fig01_modal_convergence.png``).
 
 >>> from rotordrop.fe import textbook_rotor
->>> b = modal_reduction(textbook_rotor(), 3)
->>> b.phi.shape, bool(np.allclose(b.G, -b.G.T))
+>>> basis = modal_reduction(textbook_rotor(), 3)
+>>> basis.phi.shape, bool(np.allclose(basis.G, -basis.G.T))
 ((28, 6), True)
 
 ``rotor`` is anything with the ``Rotor`` attributes (``M``, ``K``, ``G``, ``n_nodes``, ``n_dof``,
@@ -183,8 +183,8 @@ def modal_reduction(rotor, n_modes_per_plane: int | None = None,
 
     >>> from rotordrop.params import load_machine
     >>> from rotordrop.fe import Rotor
-    >>> b = modal_reduction(Rotor.from_machine(load_machine()), 4)
-    >>> b.n_rigid, b.omega_rad_s[:2].tolist(), bool(np.allclose(b.M, np.eye(8)))
+    >>> basis = modal_reduction(Rotor.from_machine(load_machine()), 4)
+    >>> basis.n_rigid, basis.omega_rad_s[:2].tolist(), bool(np.allclose(basis.M, np.eye(8)))
     (2, [0.0, 0.0], True)
     """
     ix, iy, T, omega, U, nr = _planar_modes(rotor)
@@ -215,8 +215,8 @@ def modal_damping(basis: ModalBasis, zeta: float) -> np.ndarray:
     """Modal damping matrix ``diag(2 zeta omega)`` (2n, 2n); the rigid-body modes stay undamped.
 
     >>> from rotordrop.fe import textbook_rotor
-    >>> b = modal_reduction(textbook_rotor(), 2)
-    >>> bool(np.allclose(np.diag(modal_damping(b, 0.01))[:2], 0.02 * b.omega_rad_s))
+    >>> basis = modal_reduction(textbook_rotor(), 2)
+    >>> bool(np.allclose(np.diag(modal_damping(basis, 0.01))[:2], 0.02 * basis.omega_rad_s))
     True
     """
     z = check_real("modal_damping", "zeta", zeta, 0.0, 1.0, hi_open=True)

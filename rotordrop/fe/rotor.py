@@ -207,12 +207,12 @@ class Rotor:
             M[ty, ty] += d.Id
             G[tx, ty] += d.Ip          # same sign as the shaft's G[tx, ty] (module docstring)
             G[ty, tx] -= d.Ip
-        for b in self.bearings:
-            x, y = self.dof(b.node, "x"), self.dof(b.node, "y")
-            K[x, x] += b.kxx
-            K[y, y] += b.kyy
-            C[x, x] += b.cxx
-            C[y, y] += b.cyy
+        for amb in self.bearings:
+            x, y = self.dof(amb.node, "x"), self.dof(amb.node, "y")
+            K[x, x] += amb.kxx
+            K[y, y] += amb.kyy
+            C[x, x] += amb.cxx
+            C[y, y] += amb.cyy
         self.M, self.K, self.G, self.C = M, K, G, C
 
     def _mass_properties(self):
@@ -305,8 +305,8 @@ class Rotor:
                 cho = sla.cho_factor(self.M)
                 mats = tuple(sla.cho_solve(cho, X) for X in (self.K, self.C, self.G)) + (None,)
             else:
-                b = modal_reduction(self, n_basis)
-                mats = (b.K, b.phi.T @ self.C @ b.phi, b.G, b.phi)
+                basis = modal_reduction(self, n_basis)
+                mats = (basis.K, basis.phi.T @ self.C @ basis.phi, basis.G, basis.phi)
             self._state_cache[key] = mats
         return self._state_cache[key]
 
@@ -406,7 +406,7 @@ def amb_bearings(machine) -> tuple:
     """The magnetic bearings as linear supports (``amb_nodes``, ``amb_stiffness_N_m``, ``amb_damping_N_s_m``).
 
     >>> from rotordrop.params import load_machine
-    >>> [b.node for b in amb_bearings(load_machine())]
+    >>> [amb.node for amb in amb_bearings(load_machine())]
     [21, 60]
     """
     r = machine.rotor

@@ -14,11 +14,11 @@ from . import row
 
 
 def rows(machine) -> list:
-    b = machine.bearing
+    brg = machine.bearing
     load = 0.5 * machine.rotor.mass_kg * G
-    kb = linearised_radial_stiffness(b, load)
+    kb = linearised_radial_stiffness(brg, load)
     note = (f"tangent -dFy/dy of Eqs. 14-20 at half the rotor weight ({load:.0f} N) per bearing; "
-            f"pitch {b.pitch_diameter_m * 1e3:.2f} mm, f_i = f_o = {b.inner_conformity:g}, "
-            f"E_ball = {b.E_ball_Pa / 1e9:g} GPa, clearance {b.radial_clearance_m * 1e6:g} um, "
+            f"pitch {brg.pitch_diameter_m * 1e3:.2f} mm, f_i = f_o = {brg.inner_conformity:g}, "
+            f"E_ball = {brg.E_ball_Pa / 1e9:g} GPa, clearance {brg.radial_clearance_m * 1e6:g} um, "
             f"ball below centre (assumptions, data/machine.toml; notebook 03)")
     return [row("Kb", "touchdown-bearing radial stiffness K_b", "N/m", kb, note)]

@@ -34,12 +34,12 @@ def reference_load(machine, result=None) -> dict:
 
 def rows(machine, result=None) -> list:
     paper = load_paper_results()
-    b, lp = machine.bearing, machine.life
+    brg, lp = machine.bearing, machine.life
     rpm = machine.operation.speed_rpm
-    C = bearing_load_rating(b, lp)
+    C = bearing_load_rating(brg, lp)
     ld = reference_load(machine, result)
     Fr, Fa = ld["Fr"], ld["Fa"]
-    xy = load_factors(Fr, Fa, relative_axial_load_MPa(Fa, b.n_balls, b.ball_diameter_m))
+    xy = load_factors(Fr, Fa, relative_axial_load_MPa(Fa, brg.n_balls, brg.ball_diameter_m))
     P = equivalent_load(Fr, Fa, xy.X, xy.Y)
     L = rating_life_Mrev(C, P, lp.life_exponent)
     Lp = paper["L10_Mrev"]["value"]
@@ -48,7 +48,7 @@ def rows(machine, result=None) -> list:
               "Fig. 12 (18.07 kN)": paper["peak_Fc_TDB1_nosupport_fig12"]["value"],
               "Conclusions (1.807e7 N)": paper["peak_Fc_conclusions_nosupport"]["value"]}
     implied = ", ".join(f"{k} -> C = {ratio * F / 1e3:.4g} kN" for k, F in quoted.items())
-    c_src = "catalogue value" if lp.load_rating_N > 0 else f"ISO 281, Z = {b.n_balls}, D_w = {b.ball_diameter_m * 1e3:g} mm"
+    c_src = "catalogue value" if lp.load_rating_N > 0 else f"ISO 281, Z = {brg.n_balls}, D_w = {brg.ball_diameter_m * 1e3:g} mm"
     note = (f"C = {C / 1e3:.1f} kN ({c_src}); P = {xy.X:g} x {Fr:.4g} + {xy.Y:g} x {Fa:.0f} N: Fr our simulated "
             f"peak contact force at TDB{ld['tdb']} of the reference drop ({REFERENCE_T_END_S:g} s, no support), "
             f"held constant as the paper does; C/P = {C / P:.2f}. The paper's {Lp} Mrev needs C/P = {ratio:.3f}: "
