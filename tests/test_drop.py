@@ -275,3 +275,41 @@ def test_implausible_case_values_are_refused(field, value):
 def test_kinetic_friction_alone_keeps_the_static_ratio():
     c = DropCase(mu_kinetic=0.2)
     assert c.mu_static == pytest.approx(0.2 * MACHINE.contact.mu_static / MACHINE.contact.mu_kinetic)
+
+
+def test_modes_per_plane_is_the_basis_the_engine_builds():
+    from rotordrop.drop.case import ALL_MODES_BELOW_CUTOFF, DEFAULT_MODES_PER_PLANE
+    assert DEFAULT_MODES_PER_PLANE is ALL_MODES_BELOW_CUTOFF
+    rotor = fe.Rotor.from_machine(MACHINE)
+    f_hz = fe.planar_frequencies(rotor) / (2 * np.pi)
+    for case in (DropCase(t_end_s=0.01), DropCase(t_end_s=0.01, n_modes=4)):
+        n = case.modes_per_plane(rotor)
+        assert build_model(case).basis.n_modes_per_plane == n == case.modes_per_plane()
+    n = DropCase(t_end_s=0.01).modes_per_plane(rotor)
+    # "all modes below the cut-off": the last kept is below it, the first dropped above
+    assert f_hz[n - 1] < fe.DEFAULT_CUTOFF_HZ < f_hz[n]
+
+
+def test_spin_exchange_passes_the_recorded_friction_impulse():
+    from rotordrop.drop.energy import spin_exchange
+    case = DropCase(t_end_s=0.3)
+    r = simulate(case)
+    P = build_model(case).params
+    s = spin_exchange(r, P.rotor_polar_inertia_kg_m2, P.race_inertia_kg_m2, P.shaft_radius_m, P.race_bore_radius_m)
+    impulse = np.trapezoid(r.friction_force_N, r.t, axis=0).sum()     # independent: the recorded force
+    assert s["rotor_impulse_N_s"] == pytest.approx(impulse, rel=0.01)
+    assert s["races_impulse_N_s"] == pytest.approx(impulse, rel=0.01)
+    # a race spun up by a (nearly) constant-speed driver stores what friction dissipates
+    assert s["rotor_lost_J"][-1] == pytest.approx(2 * s["races_J"][-1], rel=0.01)
+
+
+def test_balanced_rotor_touches_down_after_the_free_fall_time():
+    from rotordrop.drop.diagnostics import first_impact
+    from rotordrop.drop.estimates import touchdown_time
+    balanced = dataclasses.replace(MACHINE, operation=dataclasses.replace(MACHINE.operation, eccentricity_m=0.0))
+    r = simulate(DropCase(machine=balanced, t_end_s=0.006))
+    t_fall = np.sqrt(2 * MACHINE.operation.air_gap_m / GRAVITY_M_S2)
+    assert touchdown_time(balanced) == pytest.approx(t_fall, rel=1e-12)
+    steps = np.diff(r.t).max()
+    for event in first_impact(r):
+        assert t_fall <= event.start_s <= t_fall + steps
