@@ -25,7 +25,8 @@ from ..units import rpm_to_rad_s
 from .energy import ball_set_potential_energy, contact_potential_energy
 
 __all__ = ["SeriesSpring", "static_loads", "series_spring", "impact_force_estimate",
-           "force_requirement", "method_scales", "STICK_BANDS_M_S"]
+           "force_requirement", "displacement_requirement", "method_scales", "STICK_BANDS_M_S",
+           "impact_speed", "fall_energy", "touchdown_time", "unbalance_force", "synchronous_whirl_force"]
 
 #: forces [N] of the tabulated series spring: 10 N to 30 MN, log-spaced (covers the paper's 1.8e7 N)
 SPRING_TABLE_N = np.logspace(1, 7.5, 260)
@@ -68,6 +69,76 @@ def static_loads(machine, rotor=None) -> tuple:
     return load, load / GRAVITY_M_S2
 
 
+def impact_speed(machine) -> float:
+    """Speed of a free fall across the air gap ``c`` from rest, ``sqrt(2 g c)`` [m/s].
+
+    >>> from rotordrop.params import load_machine
+    >>> round(impact_speed(load_machine()) * 1e3, 1)                 # mm/s, for c = 0.1 mm
+    44.3
+    """
+    return math.sqrt(2 * GRAVITY_M_S2 * machine.operation.air_gap_m)
+
+
+def fall_energy(machine, mass_kg=None):
+    """Kinetic energy ``m v^2 / 2`` (= ``m g c``) of a mass falling across the air gap at
+    :func:`impact_speed` [J]; ``mass_kg`` defaults to the whole rotor (array-like allowed, e.g. the
+    per-TDB mass shares of :func:`static_loads`).
+
+    >>> from rotordrop.params import load_machine
+    >>> m = load_machine()
+    >>> round(fall_energy(m) * 1e3, 1), bool(abs(fall_energy(m) / (32.0 * GRAVITY_M_S2 * 1e-4) - 1) < 1e-9)
+    (31.4, True)
+    """
+    mass = machine.rotor.mass_kg if mass_kg is None else np.asarray(mass_kg, dtype=float)
+    return 0.5 * mass * impact_speed(machine) ** 2
+
+
+def touchdown_time(machine) -> float:
+    """Time from release to the journals' touchdown [s], the geometric centre falling across the
+    gap ``c`` with the mass centre's circling speed ``e Omega_0`` upwards (unbalance along +x at
+    release, ``drop_phase_rad = 0``), the ``e sin(Omega_0 t)`` wobble dropped:
+    ``t = (e Omega_0 + sqrt((e Omega_0)^2 + 2 g c)) / g``.
+
+    >>> import dataclasses
+    >>> from rotordrop.params import load_machine
+    >>> m = load_machine()
+    >>> round(touchdown_time(m) * 1e3, 3)
+    4.763
+    >>> balanced = dataclasses.replace(m, operation=dataclasses.replace(m.operation, eccentricity_m=0.0))
+    >>> bool(abs(touchdown_time(balanced) - math.sqrt(2 * 1e-4 / GRAVITY_M_S2)) < 1e-15)    # free fall from rest
+    True
+    """
+    v_e = machine.operation.eccentricity_m * rpm_to_rad_s(machine.operation.speed_rpm)
+    return (v_e + math.sqrt(v_e ** 2 + 2 * GRAVITY_M_S2 * machine.operation.air_gap_m)) / GRAVITY_M_S2
+
+
+def unbalance_force(machine, mass_kg=None, speed_rpm=None):
+    """Rotating unbalance force ``m e omega^2`` [N] of the static unbalance ``e`` of ``machine``;
+    ``mass_kg`` defaults to the whole rotor, ``speed_rpm`` to the operating speed.
+
+    >>> from rotordrop.params import load_machine
+    >>> m = load_machine()
+    >>> round(unbalance_force(m)), round(unbalance_force(m, speed_rpm=9000.0) / unbalance_force(m), 12)
+    (142, 0.25)
+    """
+    mass = machine.rotor.mass_kg if mass_kg is None else np.asarray(mass_kg, dtype=float)
+    speed = machine.operation.speed_rpm if speed_rpm is None else speed_rpm
+    return mass * machine.operation.eccentricity_m * rpm_to_rad_s(speed) ** 2
+
+
+def synchronous_whirl_force(machine, mass_kg=None):
+    """Centripetal force ``m c omega^2`` [N] of a mass whirling synchronously around the whole
+    clearance ``c`` at the operating speed: the unbalance force with ``e`` replaced by ``c``.
+
+    >>> from rotordrop.params import load_machine
+    >>> m = load_machine()
+    >>> float(synchronous_whirl_force(m) / unbalance_force(m)) == m.operation.air_gap_m / m.operation.eccentricity_m
+    True
+    """
+    mass = machine.rotor.mass_kg if mass_kg is None else np.asarray(mass_kg, dtype=float)
+    return mass * machine.operation.air_gap_m * rpm_to_rad_s(machine.operation.speed_rpm) ** 2
+
+
 def _contact_args(machine):
     return machine.contact.E_Pa, machine.contact.contact_length_m, machine.operation.air_gap_m
 
@@ -85,13 +156,13 @@ def series_spring(machine, force_N=None) -> SeriesSpring:
     >>> round(float(s.penetration_m[0]) * 1e6, 2), round(float(s.ball_deflection_m[0]) * 1e6, 2)
     (2.25, 5.99)
     """
-    b = machine.bearing
+    brg = machine.bearing
     F = SPRING_TABLE_N if force_N is None else np.asarray(force_N, dtype=float)
     dc = contact.penetration_for_force(F, *_contact_args(machine))
-    db = -np.array([bearing.static_deflection(b, float(f))[1] for f in F])
+    db = -np.array([bearing.static_deflection(brg, float(f))[1] for f in F])
     V = (contact_potential_energy(dc, *_contact_args(machine))
-         + ball_set_potential_energy(np.zeros_like(db), -db, bearing.SYMMETRIC_CAGE_ANGLE, b.n_balls,
-                                     bearing.ball_set_stiffness_constant(b), b.radial_clearance_m))
+         + ball_set_potential_energy(np.zeros_like(db), -db, bearing.SYMMETRIC_CAGE_ANGLE, brg.n_balls,
+                                     bearing.ball_set_stiffness_constant(brg), brg.radial_clearance_m))
     return SeriesSpring(F, dc, db, V)
 
 
@@ -136,14 +207,40 @@ def force_requirement(machine, force_N: float, spring=None) -> dict:
     >>> round(r["energy_J"], 2)
     0.42
     """
-    b = machine.bearing
+    brg = machine.bearing
     s = series_spring(machine) if spring is None else spring
     dc = float(contact.penetration_for_force(force_N, *_contact_args(machine)))
-    db = -bearing.static_deflection(b, force_N)[1]
-    q = bearing.ball_loads(0.0, -db, bearing.SYMMETRIC_CAGE_ANGLE, b.n_balls,
-                           bearing.ball_set_stiffness_constant(b), b.radial_clearance_m)[1].max()
+    db = -bearing.static_deflection(brg, force_N)[1]
+    q = bearing.ball_loads(0.0, -db, bearing.SYMMETRIC_CAGE_ANGLE, brg.n_balls,
+                           bearing.ball_set_stiffness_constant(brg), brg.radial_clearance_m)[1].max()
     return {"penetration_m": dc, "ball_deflection_m": db, "largest_ball_load_N": float(q),
             "energy_J": float(np.interp(force_N, s.force_N, s.energy_J))}
+
+
+def displacement_requirement(machine, y_m: float, spring=None) -> dict:
+    """What a largest shaft displacement ``y_m`` [m] (beyond the air gap) takes at one TDB.
+
+    Returns
+    -------
+    dict
+        ``force_N``: the force of the series spring (Eq. 5 contact and ball set) compressed by
+        ``y_m - c``; ``force_eq5_N``: the force of Eq. 5 alone at that penetration (a rigid ball
+        set); ``energy_J``: the strain energy stored in the series spring at ``force_N``
+        (interpolated on ``spring``).
+
+    >>> from rotordrop.params import load_machine
+    >>> m = load_machine()
+    >>> r = displacement_requirement(m, 0.159e-3)                  # the paper's rear maximum
+    >>> round(r["force_N"] / 1e3, 1), bool(r["force_eq5_N"] > 5 * r["force_N"])    # series is softer
+    (18.8, True)
+    >>> bool(abs(force_requirement(m, r["force_N"])["energy_J"] / r["energy_J"] - 1) < 1e-9)
+    True
+    """
+    s = series_spring(machine) if spring is None else spring
+    gap = machine.operation.air_gap_m
+    F_ser = float(np.interp(y_m - gap, s.compression_m, s.force_N))
+    F_eq5 = float(contact.normal_force(y_m - gap, *_contact_args(machine)))
+    return {"force_N": F_ser, "force_eq5_N": F_eq5, "energy_J": float(np.interp(F_ser, s.force_N, s.energy_J))}
 
 
 def method_scales(machine, n_modes: int, rotor=None, high_force_N: float = 2000.0) -> dict:
@@ -166,7 +263,7 @@ def method_scales(machine, n_modes: int, rotor=None, high_force_N: float = 2000.
     (True, 380.0)
     """
     rotor = Rotor.from_machine(machine) if rotor is None else rotor
-    b = machine.bearing
+    brg = machine.bearing
     gap = machine.operation.air_gap_m
     R_s = machine.rotor.shaft_radius_at_tdb_m
     R_i = R_s + gap
@@ -176,11 +273,11 @@ def method_scales(machine, n_modes: int, rotor=None, high_force_N: float = 2000.
     k_series = {}
     for F in (W_b[0], high_force_N):
         kc = contact.normal_force_derivative(contact.penetration_for_force(F, *args), *args)
-        kb = bearing.linearised_radial_stiffness(b, F)
+        kb = bearing.linearised_radial_stiffness(brg, F)
         k_series[F] = (kc, kb, 1 / (1 / kc + 1 / kb))
     # the race sits between two springs to (much heavier) shaft and outer race: in parallel on it
-    f_race = {F: math.sqrt((k[0] + k[1]) / b.inner_race_mass_kg) / (2 * math.pi) for F, k in k_series.items()}
-    lam = {v: R_i ** 2 * machine.contact.mu_static * W_b[0] / (b.inner_race_inertia_kg_m2 * v)
+    f_race = {F: math.sqrt((k[0] + k[1]) / brg.inner_race_mass_kg) / (2 * math.pi) for F, k in k_series.items()}
+    lam = {v: R_i ** 2 * machine.contact.mu_static * W_b[0] / (brg.inner_race_inertia_kg_m2 * v)
            for v in STICK_BANDS_M_S}
     return {"free_free_hz": ff, "static_load_N": W_b, "mass_share_kg": m_b, "k_series": k_series,
             "race_ring_hz": f_race,
