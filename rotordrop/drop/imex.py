@@ -36,13 +36,11 @@ import numba as nb
 import numpy as np
 
 from .. import contact
-from .kernel import (ERR_FAILED, ERR_TINY, MAX_FACTOR, MIN_FACTOR, REJECT_MAX_FACTOR, REJECT_MIN_FACTOR,
-                     REJECT_NONFINITE_FACTOR, SAFETY, amb_gap_reached, clamp_step, error_norm, rhs_split,
-                     state_offsets)
-from .layout import (A_DX, A_DY, A_FN, A_ITER, A_PEN, A_VSLIP, AUX_PER_BEARING, BUFFER_FULL, DONE, FAIL_NEWTON,
-                     FAIL_NONFINITE, FAIL_STEP, RHS_NEWTON_FAILED, STOP_AMB, STOP_PENETRATION)
+from .kernel import (ERR_FAILED, clamp_step, error_norm, failure_code, next_step_size, rejected_step_size,
+                     rhs_split, state_offsets)
+from .layout import A_DX, A_DY, A_FN, A_ITER, A_VSLIP, AUX_PER_BEARING, BUFFER_FULL, DONE, RHS_NEWTON_FAILED
 from .lawson import KEEP_STEP_FACTOR, stage_propagators
-from .recording import ROWS, contact_event, new_recorder, record_step
+from .recording import ROWS, accept_step, new_recorder
 
 __all__ = ["STAGES", "ERROR_EXPONENT", "ark436_tableau", "integrate_imex"]
 
@@ -276,29 +274,13 @@ def integrate_imex(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec_t
             for i in range(n):
                 y[i] = ynew[i]
                 k1[i] = knew[i]
-            event = contact_event(auxn, aux1, peak)
-            for i in range(aux1.shape[0]):
-                aux1[i] = auxn[i]
-            stats[0] += 1
-            stop_pen = aux1[A_PEN] > p.max_penetration_m or aux1[AUX_PER_BEARING + A_PEN] > p.max_penetration_m
-            stop_amb = amb_gap_reached(y, phi_amb, p.amb_air_gap_m)
-            record_step(t, y, aux1, event, last or stop_pen or stop_amb, record_every, rec_t, rec_y, rec_aux,
-                        prev_t, prev_y, prev_aux, flags)
-            if stop_pen:
-                return STOP_PENETRATION, t, h, flags[ROWS]
-            if stop_amb:
-                return STOP_AMB, t, h, flags[ROWS]
-            fac = SAFETY * err ** ERROR_EXPONENT if err > ERR_TINY else MAX_FACTOR
-            if not 1.0 <= fac <= KEEP_STEP_FACTOR:        # a small increase is not worth new propagators
-                h *= min(MAX_FACTOR, max(MIN_FACTOR, fac))
+            stop = accept_step(t, y, auxn, aux1, peak, last, p, phi_amb, record_every, rec_t, rec_y, rec_aux,
+                               prev_t, prev_y, prev_aux, flags, stats)
+            if stop:
+                return stop, t, h, flags[ROWS]
+            h = next_step_size(h, err, ERROR_EXPONENT, KEEP_STEP_FACTOR)   # a small increase: propagators kept
         else:
-            stats[1] += 1
-            fac = SAFETY * err ** ERROR_EXPONENT if err < 0.1 * ERR_FAILED else REJECT_NONFINITE_FACTOR
-            h *= max(REJECT_MIN_FACTOR, min(REJECT_MAX_FACTOR, fac))
+            h = rejected_step_size(h, err, ERROR_EXPONENT, stats)
             if h < h_min:
-                if bad:
-                    return FAIL_NONFINITE, t, h, flags[ROWS]
-                if newton_bad:
-                    return FAIL_NEWTON, t, h, flags[ROWS]
-                return FAIL_STEP, t, h, flags[ROWS]
+                return failure_code(bad, newton_bad), t, h, flags[ROWS]
     return DONE, t, h, flags[ROWS]

@@ -614,24 +614,46 @@ def integrate(y, t, t_end, h, rtol, atol, p, m, race_guess,
                 for i in range(n):
                     k1[i] = K[0, i]
                 return STOP_AMB, t, h, nrec
-            fac = SAFETY * err ** ERROR_EXPONENT if err > ERR_TINY else MAX_FACTOR
-            h *= min(MAX_FACTOR, max(MIN_FACTOR, fac))
+            h = next_step_size(h, err, ERROR_EXPONENT, 1.0)
         else:
-            stats[1] += 1
             reject_streak += 1
-            fac = SAFETY * err ** ERROR_EXPONENT if err < 0.1 * ERR_FAILED else REJECT_NONFINITE_FACTOR
-            h *= max(REJECT_MIN_FACTOR, min(REJECT_MAX_FACTOR, fac))
+            h = rejected_step_size(h, err, ERROR_EXPONENT, stats)
             if h < h_min:
                 for i in range(n):
                     k1[i] = K[0, i]
-                if bad:
-                    return FAIL_NONFINITE, t, h, nrec
-                if newton_bad:
-                    return FAIL_NEWTON, t, h, nrec
-                return FAIL_STEP, t, h, nrec
+                return failure_code(bad, newton_bad), t, h, nrec
     for i in range(n):
         k1[i] = K[0, i]
     return DONE, t, h, nrec
+
+
+@nb.njit(cache=True)
+def next_step_size(h, err, exponent, keep_factor):
+    """The step after an accepted one: ``h SAFETY err^exponent`` within [MIN_FACTOR, MAX_FACTOR] h,
+    or ``h`` itself when that would grow it by at most ``keep_factor`` (1: always change)."""
+    fac = SAFETY * err ** exponent if err > ERR_TINY else MAX_FACTOR
+    if 1.0 <= fac <= keep_factor:
+        return h
+    return h * min(MAX_FACTOR, max(MIN_FACTOR, fac))
+
+
+@nb.njit(cache=True)
+def rejected_step_size(h, err, exponent, stats):
+    """The retry after a rejected step (``REJECT_NONFINITE_FACTOR`` h after a failed trial), counted
+    in ``stats[1]``."""
+    stats[1] += 1
+    fac = SAFETY * err ** exponent if err < 0.1 * ERR_FAILED else REJECT_NONFINITE_FACTOR
+    return h * max(REJECT_MIN_FACTOR, min(REJECT_MAX_FACTOR, fac))
+
+
+@nb.njit(cache=True)
+def failure_code(bad, newton_bad):
+    """Why the step fell below ``h_min``: a non-finite trial, a failed Newton solve, or neither."""
+    if bad:
+        return FAIL_NONFINITE
+    if newton_bad:
+        return FAIL_NEWTON
+    return FAIL_STEP
 
 
 @nb.njit(cache=True)

@@ -31,12 +31,10 @@ import math
 import numba as nb
 import numpy as np
 
-from .kernel import ERR_FAILED, ERR_TINY, ERROR_EXPONENT, MAX_FACTOR, MIN_FACTOR, REJECT_MAX_FACTOR
-from .kernel import (REJECT_MIN_FACTOR, REJECT_NONFINITE_FACTOR, SAFETY, amb_gap_reached, clamp_step, embedded_error,
-                     error_norm, rhs_split, stage_input)
-from .layout import (A_ITER, A_PEN, AUX_PER_BEARING, BUFFER_FULL, DONE, FAIL_NEWTON, FAIL_NONFINITE,
-                     FAIL_STEP, RHS_NEWTON_FAILED, STOP_AMB, STOP_PENETRATION)
-from .recording import ROWS, contact_event, new_recorder, record_step
+from .kernel import (ERROR_EXPONENT, embedded_error, clamp_step, error_norm, failure_code, next_step_size,
+                     rejected_step_size, rhs_split, stage_input)
+from .layout import A_ITER, AUX_PER_BEARING, BUFFER_FULL, DONE, RHS_NEWTON_FAILED
+from .recording import ROWS, accept_step, new_recorder
 
 #: after an accepted step the step is kept when the controller would grow it by at most this
 #: factor: the propagators (3 transcendental functions per mode and stage) are then reused
@@ -149,34 +147,17 @@ def integrate_lawson(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec
                 y[i] = ynew[i]
                 K[0, i] = nl7[i]
             # record on stride, on a contact opening/closing, on a new peak, and at the end
-            event = contact_event(auxs, aux1, peak)
-            for i in range(aux1.shape[0]):
-                aux1[i] = auxs[i]
-            stats[0] += 1
-            stop_pen = aux1[A_PEN] > p.max_penetration_m or aux1[AUX_PER_BEARING + A_PEN] > p.max_penetration_m
-            stop_amb = amb_gap_reached(y, phi_amb, p.amb_air_gap_m)
-            record_step(t, y, aux1, event, last or stop_pen or stop_amb, record_every, rec_t, rec_y, rec_aux,
-                        prev_t, prev_y, prev_aux, flags)
-            if stop_pen:
+            stop = accept_step(t, y, auxs, aux1, peak, last, p, phi_amb, record_every, rec_t, rec_y, rec_aux,
+                               prev_t, prev_y, prev_aux, flags, stats)
+            if stop:
                 _export_k1(K, k1)
-                return STOP_PENETRATION, t, h, flags[ROWS]
-            if stop_amb:
-                _export_k1(K, k1)
-                return STOP_AMB, t, h, flags[ROWS]
-            fac = SAFETY * err ** ERROR_EXPONENT if err > ERR_TINY else MAX_FACTOR
-            if not 1.0 <= fac <= KEEP_STEP_FACTOR:        # a small increase is not worth new propagators
-                h *= min(MAX_FACTOR, max(MIN_FACTOR, fac))
+                return stop, t, h, flags[ROWS]
+            h = next_step_size(h, err, ERROR_EXPONENT, KEEP_STEP_FACTOR)   # a small increase: propagators kept
         else:
-            stats[1] += 1
-            fac = SAFETY * err ** ERROR_EXPONENT if err < 0.1 * ERR_FAILED else REJECT_NONFINITE_FACTOR
-            h *= max(REJECT_MIN_FACTOR, min(REJECT_MAX_FACTOR, fac))
+            h = rejected_step_size(h, err, ERROR_EXPONENT, stats)
             if h < h_min:
                 _export_k1(K, k1)
-                if bad:
-                    return FAIL_NONFINITE, t, h, flags[ROWS]
-                if newton_bad:
-                    return FAIL_NEWTON, t, h, flags[ROWS]
-                return FAIL_STEP, t, h, flags[ROWS]
+                return failure_code(bad, newton_bad), t, h, flags[ROWS]
     _export_k1(K, k1)
     return DONE, t, h, flags[ROWS]
 
