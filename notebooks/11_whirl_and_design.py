@@ -230,6 +230,42 @@ assert all(c["n_backward_whirl"] >= 15 for lab, c in rg.items() if lab.startswit
 # whirl remains the likelier outcome either way, and the stick band does not matter (15–16 of 16).
 
 # %% [markdown]
+# ## The same statistics with a faster integrator
+#
+# Whirl is where the default integrator is slowest: an inner race that sticks to the shaft under kN
+# contact forces is pulled onto the shaft's surface speed at a rate
+# $\lambda = R_i^2 F_n \mu_s / (J_i v_{\mathrm{reg}})$ of $10^5$–$10^6$ s⁻¹, and an explicit
+# Runge–Kutta stage must keep $h\lambda \lesssim 3$, although nothing in the motion needs such short
+# steps. The optional integrator `DropCase(integrator="imex")` (`rotordrop.drop.imex`) carries the
+# rotor's modes exactly, as the Lawson scheme does, and takes that relaxation
+# $-\lambda(\omega_i - \omega_{\mathrm{surface}})$ implicitly (an additive Runge–Kutta pair of order 4,
+# Kennedy & Carpenter's ARK4(3)6L[2]SA, with the L-stable implicit half on the race spin only).
+# The no-support cells of the two free-race maps were rerun with it, and with DOPRI5 in the same
+# session, and summarised into `data/tables/whirl_integrator_check.csv` (its header has the commands).
+# A different integrator moves single drops — the whirl is chaotic — so what must hold is the
+# probability, cell by cell, within sampling error of the map:
+
+# %%
+check = ws.read_table(DATA_DIR / "tables" / "whirl_integrator_check.csv")
+imex_cells = [c for c in check if c["grid"] == "whirl_integrator_check"]
+agreement = ws.integrator_agreement(imex_cells, cells)
+display(Markdown(ws.agreement_table(agreement)))
+assert len(agreement) == 12 and all(r["agrees"] for r in agreement)
+worker_s = {g: sum(c["wall_s_total"] for c in check if c["grid"] == g)
+            for g in ("whirl_integrator_check", "whirl_integrator_check_dopri5")}
+print("worker time of the same 96 drops, IMEX / DOPRI5: "
+      f"{worker_s['whirl_integrator_check']:.0f} s / {worker_s['whirl_integrator_check_dopri5']:.0f} s")
+
+# %% [markdown]
+# Every cell agrees (the test is Fisher p ≥ 0.05; here p = 1 in all 12 cells), and the first impacts
+# are the same to a few newtons. The same 96 drops took ~36 s of worker time with the IMEX
+# integrator and ~167 s with DOPRI5 in the same session, 4.7× less, from 1.3× per cell (flexible
+# rotor, $\mu_k$ = 0.05) to 7× (rigid rotor, $\mu_k$ = 0.5): the gain grows with the friction, with
+# the whirl's contact forces and so with $\lambda$. The maps of this chapter stay as computed, with
+# DOPRI5; an ensemble rerun with `integrator="imex"` would cost about a fifth of their quarter hour. The speed chapter
+# (`docs/speed.md`) has the bench numbers of all three integrators.
+
+# %% [markdown]
 # ## Forces: first impact and run maximum
 #
 # Median (marker) and range over the eight phases; dashed: the paper's 18 kN (Fig. 12) and 121 kN.

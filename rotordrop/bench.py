@@ -20,14 +20,16 @@ numba compile warm-up. Reported (one JSON object with ``--json``):
 * ``sweep_parallel_speedup``: wall time of 16 short drops (0.2 s, distinct drop phases, fresh
   stores) through ``run_sweep`` serial over the same on 2 local workers (medians of 3, interleaved), with the 1-minute load
   average of the machine at the time (``sweep_parallel_speedup``);
-* ``methods``: the Lawson integrator ("lawson", ``drop.lawson``) beside the default explicit
-  DOPRI5 ("dopri5"), same drop, same run, repeats interleaved: steps, rhs calls, Newton
-  iterations, us per step, wall and real-time factor, impact-peak error against a 100x tighter
-  run of the same method and against the tight DOPRI5 run, and the energy residual
-  (``max |total - total(0)|`` of ``DropResult.energy``, J); ``speedup_vs_dopri5`` = DOPRI5's median
-  wall / Lawson's (``whirl_speedup_vs_dopri5`` the same on the whirl case); the headline
-  ``real_time_factor`` and ``whirl_real_time_factor`` are the default integrator's. This ratio,
-  measured in one process, is the figure that decides on a shared, noisy machine;
+* ``methods``: the Lawson integrator ("lawson", ``drop.lawson``) and the Lawson-IMEX one ("imex",
+  ``drop.imex``) beside the default explicit DOPRI5 ("dopri5"), same drop, same run, repeats
+  interleaved: steps, rhs calls, Newton iterations, us per step, wall and real-time factor,
+  impact-peak error against a 100x tighter run of the same method and against the tight DOPRI5
+  run, and the energy residual (``max |total - total(0)|`` of ``DropResult.energy``, J);
+  ``speedup_vs_dopri5`` = DOPRI5's median wall / Lawson's, ``imex_speedup_vs_dopri5`` the same
+  for IMEX (``whirl_speedup_vs_dopri5``, ``whirl_imex_speedup_vs_dopri5`` on the whirl case, with
+  ``whirl_<method>_*`` steps, labels, whirl speed ratios and energy residuals); the headline
+  ``real_time_factor`` and ``whirl_real_time_factor`` are the default integrator's. These ratios,
+  measured in one process, are the figures that decide on a shared, noisy machine;
 * ``whirl_step_limits``: what holds the whirl's Lawson step (``whirl_step_limits``): the median
   step beside the explicit stability limit of the remainder with and without the race spin, and
   the race-spin rate of the stick band (``drop.stiffness``);
@@ -60,10 +62,14 @@ def _energy_residual_J(res) -> float:
     return float(np.max(np.abs(total - total[0])))
 
 
+#: the integrators the bench sets side by side (``DropCase.integrator``)
+METHODS = ("lawson", "dopri5", "imex")
+
+
 def compare_methods(case, repeats=3) -> dict:
-    """The default integrator beside DOPRI5 on ``case`` (same run, interleaved repeats)."""
+    """Every integrator of ``METHODS`` on ``case`` (same run, interleaved repeats)."""
     from .drop import simulate
-    cases = {"lawson": case.replace(integrator="lawson"), "dopri5": case.replace(integrator="dopri5")}
+    cases = {name: case.replace(integrator=name) for name in METHODS}
     for c in cases.values():
         simulate(dataclasses.replace(c, t_end_s=1e-3))        # compile / load the numba cache
     walls, results = _interleaved(cases, repeats)
@@ -84,7 +90,8 @@ def compare_methods(case, repeats=3) -> dict:
             "peak_force_rel_err_vs_tight_dopri5": float(np.max(np.abs(peaks / ref_peaks - 1.0))),
             "energy_residual_J": _energy_residual_J(res), "tight_steps": tights[name].stats["steps"],
         }
-    return ({"methods": out, "speedup_vs_dopri5": walls["dopri5"] / walls["lawson"]},
+    return ({"methods": out, "speedup_vs_dopri5": walls["dopri5"] / walls["lawson"],
+             "imex_speedup_vs_dopri5": walls["dopri5"] / walls["imex"]},
             results[case.integrator], tights[case.integrator])
 
 
@@ -300,18 +307,22 @@ def whirl_speed(case, repeats) -> dict:
     """Real-time factor of the bench's whirl case: ``case`` with a free race at mu_kinetic 0.3."""
     from .drop import classify
     whirl = case.replace(mu_kinetic=0.3, drop_phase_rad=0.0)
-    cases = {"lawson": whirl.replace(integrator="lawson"), "dopri5": whirl.replace(integrator="dopri5")}
+    cases = {name: whirl.replace(integrator=name) for name in METHODS}
     walls, results = _interleaved(cases, repeats)
     res = results[whirl.integrator]
-    return {"whirl_real_time_factor": whirl.t_end_s / walls[whirl.integrator], "whirl_wall_s": walls[whirl.integrator],
-            "whirl_steps": res.stats["steps"], "whirl_label": list(classify(res).label),
-            "whirl_lawson_real_time_factor": whirl.t_end_s / walls["lawson"],
-            "whirl_lawson_steps": results["lawson"].stats["steps"],
-            "whirl_lawson_label": list(classify(results["lawson"]).label),
-            "whirl_speedup_vs_dopri5": walls["dopri5"] / walls["lawson"],
-            "whirl_energy_residual_J": _energy_residual_J(res),
-            "whirl_lawson_energy_residual_J": _energy_residual_J(results["lawson"]),
-            "whirl_step_limits": whirl_step_limits(cases["lawson"])}
+    out = {"whirl_real_time_factor": whirl.t_end_s / walls[whirl.integrator], "whirl_wall_s": walls[whirl.integrator],
+           "whirl_steps": res.stats["steps"], "whirl_label": list(classify(res).label),
+           "whirl_energy_residual_J": _energy_residual_J(res),
+           "whirl_speedup_vs_dopri5": walls["dopri5"] / walls["lawson"],
+           "whirl_imex_speedup_vs_dopri5": walls["dopri5"] / walls["imex"]}
+    for name in ("lawson", "imex"):
+        r = results[name]
+        out.update({f"whirl_{name}_real_time_factor": whirl.t_end_s / walls[name],
+                    f"whirl_{name}_steps": r.stats["steps"], f"whirl_{name}_label": list(classify(r).label),
+                    f"whirl_{name}_whirl_speed_ratio": [float(x) for x in classify(r).whirl_speed_ratio],
+                    f"whirl_{name}_energy_residual_J": _energy_residual_J(r)})
+    out["whirl_step_limits"] = whirl_step_limits(cases["lawson"])
+    return out
 
 
 def whirl_step_limits(whirl, times_s=(0.1, 0.2, 0.3)) -> dict:

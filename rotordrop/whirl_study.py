@@ -35,7 +35,7 @@ import math
 import statistics
 from pathlib import Path
 
-__all__ = ["cell", "fisher_p", "design_ranking", "reachable", "map_matrix", "onset_curve", "wilson_interval", "drop_outcome", "cell_key", "load_rows", "summarise", "write_table",
+__all__ = ["cell", "fisher_p", "integrator_agreement", "agreement_table", "design_ranking", "reachable", "map_matrix", "onset_curve", "wilson_interval", "drop_outcome", "cell_key", "load_rows", "summarise", "write_table",
            "read_table", "synthetic_row", "CELL_FIELDS", "TABLE_COLUMNS", "REGENERATE"]
 
 #: the fields that name a cell (the drop phase is what varies inside one)
@@ -334,6 +334,66 @@ def reachable(cells, force_N, grids=None) -> list:
     return sorted(hits, key=lambda c: -c["run_max_max_N"])
 
 
+def integrator_agreement(cells, reference_cells, alpha: float = 0.05) -> list:
+    """The cells of a rerun (another integrator, ``cells``) beside the committed ones they repeat.
+
+    Cells are paired on rotor, race, support and mu_k (the reference's ``whirl_map_*`` and
+    ``whirl_onset_*`` cells of the same rtol, n_modes aside). Per pair: the backward-whirl counts
+    ``k / n`` of both, Fisher's two-sided p for "same probability" (:func:`fisher_p`), ``agrees``
+    = p >= ``alpha``, the median whirl speed ratios and first-impact peaks, and the worker time of
+    each cell (``wall_s``).
+
+    >>> ref = summarise([synthetic_row("rigid", 0.3, p, label="backward_whirl" if p < 5 else "rolling",
+    ...                                grid="whirl_map_flexible_free") for p in range(8)])
+    >>> new = summarise([synthetic_row("rigid", 0.3, p, label="backward_whirl" if p < 4 else "rolling",
+    ...                                grid="check") for p in range(8)])
+    >>> a = integrator_agreement(new, ref)[0]
+    >>> a["k_reference"], a["k"], a["n"], a["agrees"], round(a["fisher_p"], 2)
+    (5, 4, 8, True, 1.0)
+    """
+    def key(c):
+        return (c["rotor"], c["race"], c["support"], c["mu_kinetic"])
+    refs = {}
+    for c in reference_cells:
+        if c["grid"].startswith("whirl_map") and c["n_drops"]:
+            refs.setdefault(key(c), c)
+    out = []
+    for c in cells:
+        r = refs.get(key(c))
+        if r is None or not c["n_drops"]:
+            continue
+        p = fisher_p(r["n_backward_whirl"], r["n_drops"], c["n_backward_whirl"], c["n_drops"])
+        out.append({"rotor": c["rotor"], "race": c["race"], "support": c["support"], "mu_kinetic": c["mu_kinetic"],
+                    "k_reference": r["n_backward_whirl"], "n_reference": r["n_drops"],
+                    "k": c["n_backward_whirl"], "n": c["n_drops"], "fisher_p": p, "agrees": p >= alpha,
+                    "whirl_ratio_reference": r["whirl_ratio_median"], "whirl_ratio": c["whirl_ratio_median"],
+                    "first_impact_reference_N": r["first_impact_median_N"], "first_impact_N": c["first_impact_median_N"],
+                    "wall_s_reference": r["wall_s_total"], "wall_s": c["wall_s_total"]})
+    if not out:
+        raise ValueError("integrator_agreement: no cell of the rerun matches a whirl_map cell of the reference")
+    return out
+
+
+def agreement_table(rows) -> str:
+    """The rows of :func:`integrator_agreement` as a markdown table (``book.markdown_table``).
+
+    >>> row = dict(rotor="rigid", mu_kinetic=0.1, k_reference=7, n_reference=8, k=7, n=8, fisher_p=1.0,
+    ...            agrees=True, whirl_ratio_reference=-0.9, whirl_ratio=-0.88, first_impact_reference_N=3167.0,
+    ...            first_impact_N=3165.0, wall_s_reference=20.9, wall_s=1.4)
+    >>> agreement_table([row]).splitlines()[2]
+    '| rigid | 0.1 | 7 / 8 | 7 / 8 | 1.00 | -0.90 / -0.88 | 3167 / 3165 |'
+    """
+    from .book import markdown_table
+
+    def ratio(v):
+        return "–" if v is None else f"{v:.2f}"
+    body = [(r["rotor"], f"{r['mu_kinetic']:g}", f"{r['k_reference']} / {r['n_reference']}", f"{r['k']} / {r['n']}",
+             f"{r['fisher_p']:.2f}", f"{ratio(r['whirl_ratio_reference'])} / {ratio(r['whirl_ratio'])}",
+             f"{r['first_impact_reference_N']:.0f} / {r['first_impact_N']:.0f}") for r in rows]
+    return markdown_table(["rotor", "$\\mu_k$", "backward whirl, DOPRI5", "backward whirl, IMEX", "Fisher p",
+                           "median whirl ratio, DOPRI5 / IMEX", "median first impact, DOPRI5 / IMEX [N]"], body)
+
+
 def load_rows(root) -> list:
     """Sweep rows under ``root``: a sweep store (``<key>.json`` rows) or a directory of stores
     (one per grid, e.g. ``results/whirl/<grid>/``); each row gets ``grid`` = its store's name.
@@ -351,12 +411,13 @@ def load_rows(root) -> list:
     return rows
 
 
-def write_table(cells, path, header=()) -> Path:
-    """Write the cells as CSV with ``#`` comment lines first (``header``, then :data:`REGENERATE`)."""
+def write_table(cells, path, header=(), regenerate=REGENERATE, duration="~15 min") -> Path:
+    """Write the cells as CSV with ``#`` comment lines first (``header``, then how to regenerate:
+    ``regenerate``, the regime map's :data:`REGENERATE` by default, taking ``duration``)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path, "w", newline="") as fh:
-        for line in (*header, "Regenerate (from the repository root, ~15 min on 2 cores):", *REGENERATE):
+        for line in (*header, f"Regenerate (from the repository root, {duration} on 2 cores):", *regenerate):
             fh.write(f"# {line}\n")
         w = csv.DictWriter(fh, fieldnames=TABLE_COLUMNS)
         w.writeheader()
@@ -416,6 +477,9 @@ def _main(argv=None) -> int:
                                 description="summarise the whirl ensemble into the regime-map table")
     p.add_argument("root", help="a sweep store or a folder of stores (results/whirl)")
     p.add_argument("--out", default="data/tables/whirl_regime_map.csv")
+    p.add_argument("--title", default="Whirl regime map (notebook 11)", help="first words of the table's header")
+    p.add_argument("--grid", action="append", help="a grid file the table summarises, one store per grid under "
+                                                   "root (repeatable; default: the six of the regime map)")
     a = p.parse_args(argv)
     try:
         rows = load_rows(a.root)
@@ -426,11 +490,18 @@ def _main(argv=None) -> int:
     n_ok = sum(c["n_drops"] for c in cells)
     n_fail = sum(c["n_failed"] for c in cells)
     wall = sum(c["wall_s_total"] for c in cells)
-    header = (f"Whirl regime map (notebook 11): {len(cells)} cells from {n_ok} drops "
+    header = (f"{a.title}: {len(cells)} cells from {n_ok} drops "
               f"({n_fail} failed numerically), {wall:.0f} s of worker time; one row per cell, "
               "statistics over the drop phases.",
               "p_*_lo/hi: Wilson 95 % interval. Forces: larger TDB per drop. Columns: rotordrop.whirl_study.")
-    path = write_table(cells, a.out, header)
+    if a.grid:
+        grids = " ".join(f"--grid {g}" for g in a.grid)
+        regenerate = tuple(f"python -m rotordrop sweep {g} --workers 2 --out {Path(a.root) / Path(g).stem}"
+                           for g in a.grid)
+        regenerate += (f"python -m rotordrop.whirl_study {a.root} {grids} --title '{a.title}' --out {a.out}",)
+        path = write_table(cells, a.out, header, regenerate, f"~{max(1, round(wall / 2 / 60))} min")
+    else:
+        path = write_table(cells, a.out, header)
     print(json.dumps({"cells": len(cells), "drops": n_ok, "failed": n_fail, "worker_s": round(wall, 1),
                       "table": str(path)}))
     return 0

@@ -146,3 +146,39 @@ def test_rerun_sample_agrees_with_table(tmp_path):
     assert soft["stopped"] and soft["stop_time_s"] < 0.01
     ref = ws.drop_outcome({**rep.rows[0], "grid": "x"})
     assert ref["clean"] and 1e3 < ref["first_impact_N"] < 3e3
+
+
+# ------------------------------------------------ the whirl statistics with the Lawson-IMEX integrator
+CHECK_TABLE = ROOT / "data" / "tables" / "whirl_integrator_check.csv"
+
+
+def test_imex_rerun_of_the_no_support_cells_agrees_with_the_dopri5_map():
+    # the committed rerun (data/sweeps/whirl_integrator_check.toml): every cell's P(backward whirl)
+    # within sampling error of the DOPRI5 map's, and the same first impacts
+    check = ws.read_table(CHECK_TABLE)
+    for grid, rtol in (("whirl_integrator_check", 5e-6), ("whirl_integrator_check_dopri5", 1e-5)):
+        mine = [c for c in check if c["grid"] == grid]
+        assert len(mine) == 12 and all(c["rtol"] == rtol for c in mine)     # each integrator's default
+        rows = ws.integrator_agreement(mine, ws.read_table(TABLE))
+        assert len(rows) == 12 and {r["rotor"] for r in rows} == {"flexible", "rigid"}
+        assert all(r["agrees"] for r in rows), [r for r in rows if not r["agrees"]]
+        for r in rows:
+            assert r["first_impact_N"] == pytest.approx(r["first_impact_reference_N"], rel=0.01)
+
+
+def test_imex_rerun_sample_agrees_with_its_table(tmp_path):
+    cells = {(c["rotor"], c["mu_kinetic"]): c for c in ws.read_table(CHECK_TABLE) if c["grid"] == "whirl_integrator_check"}
+    grid, _ = load_grid(SWEEPS / "whirl_integrator_check.toml")
+    assert all(c.integrator == "imex" for c in grid)
+    pick = [c for c in grid if (c.n_modes, c.mu_kinetic, c.drop_phase_rad) in
+            {(7, 0.3, 0.0), (7, 0.1, 0.0), (2, 0.1, 0.0)}]
+    rep = run_sweep(pick, tmp_path, workers=1, progress=False)
+    assert rep.failed == 0 and len(rep.rows) == 3
+    for case, row in zip(pick, rep.rows):
+        o = ws.drop_outcome({**row, "grid": "check"})
+        cell = cells[("rigid" if case.n_modes == 2 else "flexible", case.mu_kinetic)]
+        if o["backward_whirl"]:
+            assert cell["n_backward_whirl"] >= 1
+        else:
+            assert cell["n_backward_whirl"] <= cell["n_drops"] - 1
+        assert cell["first_impact_min_N"] * 0.99 <= o["first_impact_N"] <= cell["first_impact_max_N"] * 1.01
