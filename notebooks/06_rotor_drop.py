@@ -33,7 +33,7 @@ from rotordrop import load_paper_results, plots
 from rotordrop.book import save_figure
 from rotordrop.drop import DropCase, classify, simulate, simulate_each, simulate_timed
 from rotordrop.drop.diagnostics import (first_impact, first_impact_peaks, impact_peak_error, per_tdb,
-                                        rolling_time, whirl_history)
+                                        rolling_time, speed_loss, whirl_history)
 from rotordrop.drop.energy import budget_residual, budget_terms, spin_exchange
 from rotordrop.drop.estimates import (fall_energy, force_requirement, impact_force_estimate, method_scales,
                                       series_spring, touchdown_time, unbalance_force)
@@ -385,6 +385,54 @@ assert err_default < 0.02                    # the issue's accuracy target, on t
 # in direction, at every bounce. What converges is the short-window peak, the bound on $y$
 # (gap + ~11–14 µm) and the statistics (peaks of order 2 kN, rolling after ~0.2 s). A single
 # "peak of the drop" does not converge.
+
+# %% [markdown]
+# ### Integrators
+#
+# Three integrators solve the same equations (`DropCase.integrator`), each at its own default
+# tolerance. **"dopri5"** (the default, every study of this book): explicit Dormand–Prince 5(4) on
+# the whole system, its step held below the stability limit of the stiffest kept mode.
+# **"lawson"**: the same tableau after the change of variables $v = e^{-(t - t_n)L} y$ that carries
+# each mode's linear oscillation $L$ exactly, so the step follows the contact and friction only.
+# **"imex"**: the Lawson modes, with the inner races' stick band, the relaxation
+# $\dot\omega_i = -\lambda(\omega_i - \omega_{\mathrm{surface}})$ at
+# $\lambda = R_i^2 F_n \mu_s / (J_i v_{\mathrm{reg}})$, taken implicitly by the L-stable half of an additive
+# Runge–Kutta pair (ARK4(3)6L[2]SA). In whirl, at kN contact forces, $\lambda$ reaches $10^5$–$10^6$
+# s⁻¹ and holds the two explicit schemes near $h \approx 3/\lambda$. Against the tight run, 0.35 s of
+# the reference drop, then 0.3 s of the whirl case ($\mu_k$ = 0.3):
+
+# %%
+T_INT = 0.35
+int_case = DropCase(t_end_s=T_INT)
+simulate_each({n: int_case.replace(t_end_s=1e-3, integrator=n) for n in ("lawson", "imex")})   # load their kernels first
+int_runs, int_wall = simulate_each({"dopri5, rtol 1e-7 (tight)": int_case.replace(rtol=1e-7, atol_m=1e-12),
+                                    **{name: int_case.replace(integrator=name) for name in ("dopri5", "lawson", "imex")}})
+display(Markdown(tables.integrators(int_runs, int_wall)))
+whirl_runs, whirl_wall = simulate_each({name: int_case.replace(t_end_s=0.3, mu_kinetic=0.3, integrator=name)
+                                        for name in ("dopri5", "lawson", "imex")})
+display(Markdown(tables.integrators(whirl_runs, whirl_wall)))
+
+# %%
+tight_int = int_runs["dopri5, rtol 1e-7 (tight)"]
+for name in ("dopri5", "lawson", "imex"):
+    r = int_runs[name]
+    assert np.all(np.abs(first_impact_peaks(r) / first_impact_peaks(tight_int) - 1) < 0.01), name
+    assert abs(speed_loss(r).loss_rad_s / speed_loss(tight_int).loss_rad_s - 1) < 0.01, name
+    assert np.all(np.abs(np.subtract(rolling_time(r), rolling_time(tight_int))) < 0.03), name
+    assert classify(whirl_runs[name]).label == ("backward_whirl", "backward_whirl"), name
+assert whirl_runs["imex"].stats["steps"] < 0.5 * min(whirl_runs[n].stats["steps"] for n in ("dopri5", "lawson"))
+assert budget_residual(whirl_runs["imex"].energy) < 1e-3 * whirl_runs["imex"].energy["dissipated_friction"][-1]
+
+# %% [markdown]
+# All three give the first impact and the speed loss to 1 % of the tight run. When the bouncing
+# settles into rolling is itself chaotic: a change of rtol by one part in a thousand moves it by
+# ~5 ms with DOPRI5 and ~15 ms with the larger IMEX steps, so it agrees to that spread, not better.
+# In whirl the labels and whirl speed ratios agree, the IMEX integrator takes about a third of the
+# steps of the other two, and its energy budget closes to a fraction of a per mille of the work the
+# friction dissipates (as DOPRI5's does). The same holds for whirl *statistics*, the quantity the
+# design maps rest on: chapter 11 reruns a hundred drops of its maps with "imex" and finds every
+# cell's probability within sampling error. The bench (`python -m rotordrop bench`) times the
+# three; `docs/speed.md` has its numbers.
 
 # %% [markdown]
 # ### Mode count

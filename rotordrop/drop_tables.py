@@ -21,7 +21,8 @@ import numpy as np
 
 from .book import markdown_table
 from .drop.diagnostics import (classify, first_impact_peaks, impact_peak, impact_peak_error, per_tdb,
-                               race_catch_up_time, race_offset_rate, surface_speed_ratio, time_force_exceeds)
+                               race_catch_up_time, race_offset_rate, rolling_time, speed_loss, surface_speed_ratio,
+                               time_force_exceeds)
 from .drop.energy import budget_residual
 from .drop.estimates import (displacement_requirement, fall_energy, impact_speed, synchronous_whirl_force,
                              unbalance_force)
@@ -30,7 +31,7 @@ from .units import rad_s_to_rpm
 
 __all__ = ["DROP_ASSUMPTIONS", "PAPER_FORCES", "method_choices", "assumptions", "run_cost", "fig9_paper_lines",
            "fig10_notes", "spin_down", "energy_at_end", "impact_estimate", "force_requirements",
-           "paper_displacements", "spin_energy_and_rating", "tolerance", "mode_count", "residual_vectors",
+           "paper_displacements", "spin_energy_and_rating", "tolerance", "integrators", "mode_count", "residual_vectors",
            "friction_band", "whirl_history_table", "whirl_runs", "lagged", "claims"]
 
 #: the machine inputs of ``data/machine.toml`` that matter most for a drop: (section, key)
@@ -372,6 +373,29 @@ def tolerance(runs: dict, walls: dict, reference, window_s: float, t_end_s: floa
         ["rtol", "steps", "rejected", "wall (integrator) [s]",
          f"peak $F_c$ in the first {window_s * 1e3:.0f} ms, TDB1 / TDB2 [N]", f"vs {reference_label}",
          f"peak $F_c$ over {t_end_s} s [N]", f"max y over {t_end_s} s [µm]"], rows)
+
+
+def integrators(runs: dict, walls: dict) -> str:
+    """The integrators side by side, ``runs`` {label: DropResult} (the tight reference among them):
+    cost, first-impact peaks, rolling time, speed loss, regime, whirl speed ratio and the energy
+    budget's residual (``drop.energy.budget_residual``).
+
+    >>> r = _example_result(energy={"total": np.array([5.0, 5.0002, 4.9999])})
+    >>> row = integrators({"dopri5": r}, {"dopri5": 0.1}).splitlines()[2].split(" | ")
+    >>> row[:3], row[-1]
+    (['| dopri5', '500', '0.10 (0.30)'], '2.0e-04 |')
+    """
+    rows = []
+    for name, r in runs.items():
+        c = classify(r)
+        ratio = " / ".join("–" if x is None or not math.isfinite(x) else f"{x:.2f}" for x in c.whirl_speed_ratio)
+        rows.append((name, r.stats["steps"], _wall(r, walls[name]), _pair(first_impact_peaks(r), ".0f"),
+                     " / ".join("–" if x is None else f"{x:.3f}" for x in rolling_time(r)),
+                     f"{speed_loss(r).loss_rad_s:.3f}", " / ".join(c.label), ratio,
+                     f"{budget_residual(r.energy):.1e}"))
+    return markdown_table(["integrator", "steps", "wall (integrator) [s]", "first impact TDB1 / TDB2 [N]",
+                           "rolling from, TDB1 / TDB2 [s]", "speed loss [rad/s]", "regime", "whirl ratio",
+                           "energy residual [J]"], rows)
 
 
 def mode_count(runs: dict, walls: dict, free_free_hz, default_modes: int, t_end_s: float) -> str:
