@@ -112,7 +112,8 @@ class DropCase:
         linear modal part carried exactly (``drop.lawson``), the step set by contact, friction and
         gyroscopics only -- ~1.9x faster on the reference drop, no faster in whirl (the stick band
         of the race spin then sets the step); "imex": the Lawson modes with the race spin's stick
-        band implicit (``drop.imex``), ~2x faster than "dopri5" in whirl at the same tolerance.
+        band implicit (``drop.imex``), ~3x faster than "dopri5" on the bench's whirl case and ~5x on a
+        whirl ensemble (chapter 11), same statistics.
         Neither is the default yet: every committed study (the whirl regime maps included) was
         computed with "dopri5".
     record_every : int

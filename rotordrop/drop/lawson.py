@@ -20,9 +20,8 @@ band on the race spin (``R_i^2 mu_s F_n / (J_i v_reg)``). The error estimate is 
 transformed variables and mapped back with ``exp(h L)``.
 
 numba's cache keys ``integrate_lawson`` on this file alone, yet it compiles ``kernel.rhs_split``
-(the race equilibrium and its predictor included) into itself: after a change to ``kernel.py``
-without one here, delete the ``*.nbi``/``*.nbc`` files in ``__pycache__`` (or touch this file),
-or the cached Lawson kernel keeps the old right-hand side.
+(the race equilibrium and its predictor included) into itself; ``numba_cache.ensure_fresh``
+clears the cached kernels whenever any of their sources changed.
 """
 from __future__ import annotations
 
