@@ -43,11 +43,12 @@ from rotordrop.fe import (DEFAULT_CUTOFF_HZ, Rotor, amb_bearings, modal_converge
                           modal_reduction, n_modes_for_cutoff, planar_frequencies, shaft_element,
                           shear_coefficient)
 from rotordrop.params import load_machine
+from rotordrop.units import rpm_to_hz
 
 machine = load_machine()
 rp = machine.rotor
 HZ = 1 / (2 * np.pi)
-RUN_HZ = machine.operation.speed_rpm / 60.0
+RUN_HZ = rpm_to_hz(machine.operation.speed_rpm)
 
 # %% [markdown]
 # ## The element (Eqs. 35–39)

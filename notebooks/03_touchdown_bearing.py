@@ -52,7 +52,7 @@ from IPython.display import Markdown, display
 
 from rotordrop import bearing
 from rotordrop.book import figure_path
-from rotordrop.params import load_machine, load_paper_results
+from rotordrop.params import GRAVITY_M_S2, load_machine, load_paper_results
 from rotordrop.units import rpm_to_rad_s
 
 
@@ -131,7 +131,7 @@ display(Markdown(f"""
 # $\mathbf F_b(\mathbf d) = W\,\hat{\mathbf y}$ with Newton's method and the exact Jacobian.
 
 # %%
-W = 0.5 * m.rotor.mass_kg * 9.81
+W = 0.5 * m.rotor.mass_kg * GRAVITY_M_S2
 k_rb = c["k_rb"]
 phase = bearing.SYMMETRIC_CAGE_ANGLE
 dx, dy = bearing.static_deflection(brg, W, phase)

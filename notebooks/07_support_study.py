@@ -53,14 +53,14 @@ from rotordrop import plots
 from rotordrop.book import figure_path
 from rotordrop.cache import cache_dir
 from rotordrop.drop import DropCase
-from rotordrop.params import load_machine
+from rotordrop.params import GRAVITY_M_S2, load_machine
 from rotordrop.summary import support_study as study
 from rotordrop.support import resolve_support, ring_stiffness, with_support
 from rotordrop.sweep import grid, run_sweep
 
 m = load_machine()
 gap = m.operation.air_gap_m
-G = 9.80665
+G = GRAVITY_M_S2
 
 # %% [markdown]
 # ## The drops, through the sweep
@@ -333,7 +333,7 @@ display(Markdown(f"Inside the AMB gap here: {', '.join(inside)} "
 # the ring; the extra sag W/K_s is 6 um, small against the 100 um gap.
 Kb, Ks = 1.32e8, 2.52e7
 K = 1 / (1 / Kb + 1 / Ks)
-W = 0.5 * 32.0 * 9.80665
+W = 0.5 * m.rotor.mass_kg * G
 print(f"series stiffness {K:.3g} N/m; extra static sag {W / Ks * 1e6:.1f} um")
 assert abs(K - 2.116e7) < 1e4 and 5e-6 < W / Ks < 7e-6
 

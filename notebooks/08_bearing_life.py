@@ -30,9 +30,10 @@ from IPython.display import Markdown, display
 from rotordrop import life as L
 from rotordrop import plots
 from rotordrop.book import figure_path
-from rotordrop.params import load_machine, load_paper_results
+from rotordrop.params import GRAVITY_M_S2, load_machine, load_paper_results
 from rotordrop.summary import life as life_summary
 from rotordrop.thrust import RPM, thrust_N
+from rotordrop.units import rpm_to_hz
 
 
 m = load_machine()
@@ -204,7 +205,7 @@ assert abs(L.rating_life_Mrev(C_iso, 2 * Fr) - L_ours / 8) < 1e-12 * L_ours
 # %%
 t = np.linspace(0.0, 0.5, 250_001)
 w_race = rpm * RPM * (1.0 - np.exp(-t / 0.020))
-W = 0.5 * m.rotor.mass_kg * 9.81
+W = 0.5 * m.rotor.mass_kg * GRAVITY_M_S2
 phase = np.mod(t, 0.008)
 pulse = np.where(phase < 3e-4, np.sin(np.pi * phase / 3e-4), 0.0)
 peaks = W + (Fr - W) * np.exp(-t / 0.1)
@@ -258,7 +259,7 @@ dmg = L.drop_damage_from_result(r, b, lp)
 pk = r.peaks()
 k_ax = lp.axial_load_tdb
 no_axial = L.drop_damage(r.t, r.contact_force_N[:, k_ax], np.zeros_like(r.t), r.race_speed_rad_s[:, k_ax], C_iso)
-full_speed_rev = rpm / 60 * r.t[-1]                      # the paper's reading: full speed all the drop
+full_speed_rev = rpm_to_hz(rpm) * r.t[-1]                      # the paper's reading: full speed all the drop
 paper_D = full_speed_rev / (L_paper * 1e6)               # with the paper's own L10
 ourC_D = [full_speed_rev / (L.rating_life_Mrev(C_iso, pk[f"peak_Fc_TDB{j + 1}_N"]) * 1e6) for j in range(2)]
 

@@ -58,7 +58,7 @@ from rotordrop import whirl_study as ws
 from rotordrop.book import figure_path
 from rotordrop.cache import cached_simulate
 from rotordrop.drop import DropCase, classify
-from rotordrop.params import DATA_DIR, load_machine
+from rotordrop.params import DATA_DIR, GRAVITY_M_S2, load_machine
 from rotordrop.support import resolve_support
 
 TABLE = DATA_DIR / "tables" / "whirl_regime_map.csv"
@@ -86,7 +86,7 @@ for g in MAPS.values():
 # (0.1 mm) and the AMB gap (0.2 mm).
 
 # %%
-W_tdb = 0.5 * m.rotor.mass_kg * 9.80665
+W_tdb = 0.5 * m.rotor.mass_kg * GRAVITY_M_S2
 lines = ["| support | $K_s$ [MN/m] | $C_s$ [N s/m] | damping ratio | sag under half the rotor [µm] |",
          "|---|---|---|---|---|"]
 for s in SUPPORTS[1:]:

@@ -20,6 +20,15 @@ def rpm_to_rad_s(speed_rpm):
     return speed_rpm * 2.0 * math.pi / 60.0
 
 
+def rpm_to_hz(speed_rpm):
+    """Spin speed [rpm] -> rotation frequency [Hz = rev/s] (scalars or arrays).
+
+    >>> rpm_to_hz(18000.0)
+    300.0
+    """
+    return speed_rpm / 60.0
+
+
 def rad_s_to_rpm(omega_rad_s):
     """Angular speed [rad/s] -> spin speed [rpm] (scalars or arrays)."""
     return omega_rad_s * RPM_PER_RAD_S

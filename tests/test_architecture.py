@@ -87,3 +87,18 @@ def test_no_notebook_but_the_toy_model_defines_a_function():
             continue
         code = "\n".join(line for line in nb.read_text().splitlines() if not line.lstrip().startswith("#"))
         assert not re.search(r"^\s*def |\blambda\b", code, flags=re.M), nb.name
+
+
+def test_no_notebook_retypes_a_physical_constant():
+    """Gravity and the rpm conversion come from the package (``params.GRAVITY_M_S2``, ``units``),
+    so a notebook cannot disagree with the engine in the fourth digit (05b, the toy model, excepted)."""
+    import re
+    from pathlib import Path
+    root = Path(__file__).resolve().parent.parent / "notebooks"
+    for nb in sorted(root.glob("[0-9][0-9]*_*.py")):
+        if nb.stem.startswith("05b"):
+            continue
+        code = "\n".join(line.split("#")[0] for line in nb.read_text().splitlines()
+                         if not line.lstrip().startswith("#"))
+        assert not re.search(r"\b9\.8(0665|1)\b", code), nb.name
+        assert not re.search(r"rpm\w*\s*/\s*60\b|2\s*\*\s*(np|math)\.pi\s*/\s*60\b", code), nb.name
