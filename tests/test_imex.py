@@ -45,14 +45,63 @@ def test_ark_tableau_has_order_4_with_a_third_order_embedding_in_both_halves():
         assert all(abs(r) < 1e-20 for r in _order_conditions(A, c, b, 4))
         assert all(abs(r) < 1e-20 for r in _order_conditions(A, c, bh, 3))
         assert max(abs(r) for r in _order_conditions(A, c, bh, 4)) > 1e-4    # the embedding is one order lower
-    # the coupling conditions of an additive pair to third order: b^T AE c = b^T AI c = 1/6
+    # an additive pair has order 4 only if the mixed conditions hold for every choice of the two halves
     s = len(b)
     for A1, A2 in product((AE, AI), repeat=2):
-        v = sum(b[i] * A1[i][j] * sum(A2[j][k] for k in range(s)) for i in range(s) for j in range(s))
-        assert abs(v - Fr(1, 6)) < 1e-20
-    # L-stable ESDIRK: R(z) -> b^T (I - z AI)^-1 1 -> 0 as z -> -inf (stiffly accurate, AI invertible
-    # on the implicit stages): the last implicit row is the solution
+        A1c = [sum(A1[i][j] * c[j] for j in range(s)) for i in range(s)]
+        A2c = [sum(A2[i][j] * c[j] for j in range(s)) for i in range(s)]
+        assert abs(sum(b[i] * A1c[i] for i in range(s)) - Fr(1, 6)) < 1e-20
+        assert abs(sum(b[i] * c[i] * A1c[i] for i in range(s)) - Fr(1, 8)) < 1e-20
+        assert abs(sum(b[i] * A1[i][j] * c[j] ** 2 for i in range(s) for j in range(s)) - Fr(1, 12)) < 1e-20
+        assert abs(sum(b[i] * A1[i][j] * A2c[j] for i in range(s) for j in range(s)) - Fr(1, 24)) < 1e-20
+    # the implicit half is stiffly accurate and L-stable: R(z) = 1 + z b^T (I - z AI)^-1 1 -> 0
     assert AI[-1] == b and all(AI[i][i] == Fr(1, 4) for i in range(1, s)) and AI[0][0] == 0
+    A = np.array(AI, dtype=float)
+    for z in (-1e3, -1e6, -1e9):
+        R = 1.0 + z * np.array(b, dtype=float) @ np.linalg.solve(np.eye(s) - z * A, np.ones(s))
+        assert abs(R) < 10.0 / abs(z)
+
+
+def test_imex_kernel_is_fourth_order_on_a_whirling_state():
+    # fixed steps (rtol so loose that nothing is rejected) over 0.2 ms from a whirl state in the
+    # stick band (lambda ~ 1e5-5e5 1/s, so lambda h from ~0.1 to ~2): each halving of the step cuts
+    # the modal-velocity error 10-12x here (4th order, 16x, less the order reduction of the implicit
+    # half's stage order 2 at lambda h ~ 1); a wrong stage frame or implicit/explicit split gives 2-4x
+    from rotordrop.drop import imex, kernel, lawson
+    from rotordrop.drop.layout import N_AUX
+    from rotordrop.drop.model import build_model
+    from rotordrop.drop.recording import new_recorder
+    from rotordrop.drop.simulate import integrate_history
+    case = DropCase(integrator="lawson", mu_kinetic=0.3, t_end_s=0.1)
+    model = build_model(case)
+    t, Y, AUX = integrate_history(case, model)[:3]
+    lam = np.zeros(2)
+    imex.race_spin_rates(model.params, AUX[-1], lam)
+    assert lam.max() > 1e5
+    span = 2e-4
+
+    def run(method, n):
+        y = Y[-1].copy()
+        g = np.zeros((2, kernel.RACE_MEMORY_COLS))
+        k1, aux1 = np.zeros(y.size), np.zeros(N_AUX)
+        for _ in range(3):
+            kernel.rhs_split(t[-1], y, model.params, model.modal, g, k1, aux1, False)
+        cap = 4 * n + 10
+        rec = (np.empty(cap), np.empty((cap, y.size)), np.empty((cap, N_AUX)))
+        h = span / n
+        args = (y, t[-1], t[-1] + span, h, 1e10, model.atol, model.params, model.modal, g, k1, aux1, *rec,
+                np.zeros(4), 1e-14, h)
+        tail = (model.phi_amb, 1, np.zeros(2), new_recorder(t[-1], y, aux1))
+        if method == "imex":
+            code = imex.integrate_imex(*args, *imex.ark436_tableau(), *tail)[0]
+        else:
+            code = lawson.integrate_lawson(*args, *kernel.tableau(), *tail)[0]
+        assert code == 0
+        return y[model.n_modal:2 * model.n_modal]
+
+    ref = run("lawson", 3200)                    # 5th order at a 16x finer step: exact here
+    errs = [np.max(np.abs(run("imex", n) - ref)) for n in (50, 100, 200)]
+    assert errs[0] / errs[1] > 7 and errs[1] / errs[2] > 7, errs
 
 
 def _race_spin_step(lam, y0, target, split, h=0.2):
@@ -104,7 +153,7 @@ def test_imex_converges_to_the_tight_first_impact_rolling_and_speed_loss(runs):
         # the first contact sample ends the step in which the tight run touches down
         k = int(np.searchsorted(imex.t, new.start_s))
         assert imex.t[k - 1] - 1e-6 <= ref.start_s <= new.start_s + 1e-6
-        assert new.peak_N == pytest.approx(ref.peak_N, rel=0.01)
+        assert new.peak_N == pytest.approx(ref.peak_N, rel=0.003)
     assert speed_loss(imex).loss_rad_s == pytest.approx(speed_loss(tight).loss_rad_s, rel=0.01)
 
 

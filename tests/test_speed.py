@@ -96,3 +96,17 @@ def test_record_every_needs_the_lawson_integrator():
     with pytest.raises(ValueError, match="integrator"):
         DropCase(integrator="euler")
     assert math.isclose(DropCase().rtol, 1e-5) and DropCase(integrator="lawson").rtol == 1e-6
+
+
+@pytest.mark.parametrize("integrator", ["lawson", "imex"])
+def test_thinned_record_is_the_same_across_full_buffers(integrator, monkeypatch):
+    # the record is flushed every BUFFER_ROWS steps; an event just before a flush must still get the
+    # step after it recorded (the recorder's state is carried from one kernel call to the next)
+    import importlib
+    sim = importlib.import_module("rotordrop.drop.simulate")
+    case = DropCase(t_end_s=0.05, integrator=integrator, record_every=20)
+    ref = simulate(case)
+    for rows in (3, 4, 7):
+        monkeypatch.setattr(sim, "BUFFER_ROWS", rows)
+        small = simulate(case)
+        assert np.array_equal(small.t, ref.t) and np.array_equal(small.contact_force_N, ref.contact_force_N)

@@ -12,11 +12,15 @@ accurate and weights the large, balanced remainder ``lambda omega_eq`` wrongly o
 This scheme keeps ``drop.lawson``'s change of variables for the modes (``v = exp(-(t - t_n) L)
 y``, each mode's closed-form propagator) and integrates the transformed system with the additive
 Runge-Kutta pair ARK4(3)6L[2]SA of Kennedy & Carpenter (Appl. Numer. Math. 44, 2003): explicit
-(ERK) for everything but the race-spin relaxation ``-lambda_b omega_b``, which the L-stable,
-stiffly accurate ESDIRK half (gamma = 1/4) takes implicitly. Frozen per step at the last accepted
-state, ``lambda_b`` is the friction law's own slope (zero in slip, and clipped at zero on the
-law's falling branch), so each implicit stage is one division; the explicit part keeps
-``f + lambda_b omega_b``, whose stiffness is only the change of ``lambda`` within the step.
+(ERK) for everything but the race-spin relaxation onto the shaft's surface speed,
+``-lambda_b (omega_b - omega_surface_b)`` (``surface_spin``, along the contact normal of t_n),
+which the L-stable, stiffly accurate ESDIRK half (gamma = 1/4) takes implicitly. Frozen per step
+at the last accepted state, ``lambda_b`` is the friction law's own slope (zero in slip, and
+clipped at zero on the law's falling branch), so each implicit stage is one division; the explicit
+part keeps ``f + lambda_b (omega_b - omega_surface_b)``, zero in the stick band up to the change
+of ``lambda`` within the step. (Taking ``-lambda_b omega_b`` alone implicitly and leaving the
+balance ``lambda_b omega_surface`` explicit loses the stiff limit once the surface speed moves:
+``tests/test_imex.py``.)
 Fourth order with a third-order embedded estimate; the explicit tableau has no first-same-as-last
 stage, so a step costs five stage evaluations and one at the new state (six, like DOPRI5).
 
@@ -40,7 +44,7 @@ from .kernel import (ERR_FAILED, clamp_step, error_norm, failure_code, next_step
                      rhs_split, state_offsets)
 from .layout import A_DX, A_DY, A_FN, A_ITER, A_VSLIP, AUX_PER_BEARING, BUFFER_FULL, DONE, RHS_NEWTON_FAILED
 from .lawson import KEEP_STEP_FACTOR, stage_propagators
-from .recording import ROWS, accept_step, new_recorder
+from .recording import ROWS, accept_step
 
 __all__ = ["STAGES", "ERROR_EXPONENT", "ark436_tableau", "integrate_imex"]
 
@@ -160,7 +164,7 @@ def _to_physical(ytmp, Ef, row0, N, out):
 
 @nb.njit(cache=True)
 def integrate_imex(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec_t, rec_y, rec_aux, stats,
-                   h_min, h_max, AE, AI, CC, B, BH, phi_amb, record_every, peak):
+                   h_min, h_max, AE, AI, CC, B, BH, phi_amb, record_every, peak, recorder):
     """Advance ``y`` from ``t`` towards ``t_end`` with error-controlled Lawson-IMEX steps.
 
     Same contract as ``lawson.integrate_lawson`` (``k1`` the nonlinear part ``N(t, y)`` of
@@ -185,7 +189,8 @@ def integrate_imex(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec_t
     Eb = np.empty((7 * N, 4))
     lam = np.zeros(2)
     wsurf = np.zeros(2)
-    prev_t, prev_y, prev_aux, flags = new_recorder(t, y, aux1)
+    prev_t, prev_y, prev_aux, flags = recorder
+    flags[ROWS] = 0
     cap = rec_t.shape[0]
     h_prop = -1.0
     r_end = (STAGES - 1) * N           # the last node is c = 1: its propagator maps t_n to t_n + h
@@ -269,6 +274,10 @@ def integrate_imex(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec_t
             if st == RHS_NEWTON_FAILED:
                 newton_bad = True
                 err = ERR_FAILED
+            for i in range(n):
+                if not math.isfinite(knew[i]):
+                    bad = True
+                    err = ERR_FAILED
         if err <= 1.0:
             t = t_end if last else t + h
             for i in range(n):

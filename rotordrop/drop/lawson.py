@@ -33,7 +33,7 @@ import numpy as np
 from .kernel import (ERROR_EXPONENT, embedded_error, clamp_step, error_norm, failure_code, next_step_size,
                      rejected_step_size, rhs_split, stage_input)
 from .layout import A_ITER, AUX_PER_BEARING, BUFFER_FULL, DONE, RHS_NEWTON_FAILED
-from .recording import ROWS, accept_step, new_recorder
+from .recording import ROWS, accept_step
 
 #: after an accepted step the step is kept when the controller would grow it by at most this
 #: factor: the propagators (3 transcendental functions per mode and stage) are then reused
@@ -70,14 +70,15 @@ def propagator(k, d, tau, E, row):
 
 @nb.njit(cache=True)
 def integrate_lawson(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec_t, rec_y, rec_aux, stats,
-                     h_min, h_max, CA, CC, CE, phi_amb, record_every, peak):
+                     h_min, h_max, CA, CC, CE, phi_amb, record_every, peak, recorder):
     """Advance ``y`` from ``t`` towards ``t_end`` with error-controlled Lawson-DOPRI5 steps.
 
     Same contract as ``kernel.integrate`` except: ``k1`` holds the *nonlinear part* ``N(t, y)``
     (``rhs_split(..., False)``), not ``f``. Every ``record_every``-th accepted step is recorded,
     and always a step where a contact opens or closes or a contact force passes its running
     maximum ``peak`` (2,) (updated in place), with the accepted steps just before and after it, so
-    events and peaks (refined through their neighbours, ``peaks.refined_peak``) are kept exactly.
+    events and peaks (refined through their neighbours, ``peaks.refined_peak``) are kept exactly;
+    ``recorder`` (``recording.new_recorder``) carries that bookkeeping from one call to the next.
     Returns ``(code, t, h, n_recorded)``.
     """
     n = y.shape[0]
@@ -91,7 +92,8 @@ def integrate_lawson(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec
     auxs = np.empty_like(aux1)
     Ef = np.empty((7 * N, 4))       # exp(c_s h L) per stage s and mode k: row s * N + k
     Eb = np.empty((7 * N, 4))       # exp(-c_s h L)
-    prev_t, prev_y, prev_aux, flags = new_recorder(t, y, aux1)
+    prev_t, prev_y, prev_aux, flags = recorder
+    flags[ROWS] = 0
     cap = rec_t.shape[0]
     h_prop = -1.0
     while t < t_end:

@@ -6,7 +6,9 @@ A step is recorded when a contact opens or closes or a contact force passes its 
 and the refined peaks (``peaks.refined_peak``, a parabola through the top sample and its two
 neighbours) are those of the full record; otherwise every ``record_every``-th step, and the last.
 
-The recorder's state lives in small arrays so that the compiled loops can pass it around:
+The recorder's state lives in small arrays so that the compiled loops can pass it around, and
+``simulate`` keeps it from one call of the loop to the next (a call that returns with a full buffer
+right after an event still records the step after it in the next call):
 ``prev_t`` (1,), ``prev_y``, ``prev_aux`` (the last accepted step, in case an event follows) and
 ``flags`` = [rows recorded, steps since the last record, last step recorded (0/1), record the next
 step (0/1)].

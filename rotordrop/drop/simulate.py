@@ -103,6 +103,8 @@ def integrate_history(case, model, progress=False, chunks=1) -> tuple:
         kernel.rhs_split(0.0, y, *args, k1, aux1, False)
         h_max = lawson_step_limit(model, case.omega0_rad_s)
         peak = np.zeros(2)
+        from .recording import new_recorder
+        recorder = new_recorder(0.0, y, aux1)
     else:
         kernel.rhs(0.0, y, *args, k1, aux1)
         h_max = stable_step_limit(model, case.omega0_rad_s)
@@ -134,11 +136,11 @@ def integrate_history(case, model, progress=False, chunks=1) -> tuple:
                 if case.integrator == "imex":
                     code, t_new, h, nrec = imex.integrate_imex(
                         y, t, t_stop, h, case.rtol, model.atol, *args, k1, aux1, rec_t, rec_y, rec_aux, stats,
-                        H_MIN_S, h_max, *tableau, model.phi_amb, case.record_every, peak)
+                        H_MIN_S, h_max, *tableau, model.phi_amb, case.record_every, peak, recorder)
                 elif split_run:
                     code, t_new, h, nrec = lawson.integrate_lawson(
                         y, t, t_stop, h, case.rtol, model.atol, *args, k1, aux1, rec_t, rec_y, rec_aux, stats,
-                        H_MIN_S, h_max, *tableau, model.phi_amb, case.record_every, peak)
+                        H_MIN_S, h_max, *tableau, model.phi_amb, case.record_every, peak, recorder)
                 else:
                     code, t_new, h, nrec = kernel.integrate(
                         y, t, t_stop, h, case.rtol, model.atol, *args, k1, aux1, rec_t, rec_y, rec_aux, stats,
