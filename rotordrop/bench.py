@@ -24,7 +24,10 @@ numba compile warm-up. Reported (one JSON object with ``--json``):
   ``drop.imex``) beside the default explicit DOPRI5 ("dopri5"), same drop, same run, repeats
   interleaved: steps, rhs calls, Newton iterations, us per step, wall and real-time factor,
   impact-peak error against a 100x tighter run of the same method and against the tight DOPRI5
-  run, and the energy residual (``max |total - total(0)|`` of ``DropResult.energy``, J);
+  run, the largest such error when rtol is nudged by ``RTOL_NUDGES`` (one part in a thousand:
+  the 50 ms window ends in rebounds that two runs of an error-controlled step part on), the
+  first-impact error (``diagnostics.first_impact_peaks``, the first contact event) against the
+  tight DOPRI5 run, and the energy residual (``max |total - total(0)|`` of ``DropResult.energy``, J);
   ``speedup_vs_dopri5`` = DOPRI5's median wall / Lawson's, ``imex_speedup_vs_dopri5`` the same
   for IMEX (``whirl_speedup_vs_dopri5``, ``whirl_imex_speedup_vs_dopri5`` on the whirl case, with
   ``whirl_<method>_*`` steps, labels, whirl speed ratios and energy residuals); the headline
@@ -66,9 +69,14 @@ def _energy_residual_J(res) -> float:
 METHODS = ("lawson", "dopri5", "imex")
 
 
+#: relative changes of rtol for ``peak_force_rel_err_vs_tight_rtol_nudged``
+RTOL_NUDGES = (-1e-3, 1e-3)
+
+
 def compare_methods(case, repeats=3) -> dict:
     """Every integrator of ``METHODS`` on ``case`` (same run, interleaved repeats)."""
     from .drop import simulate
+    from .drop.diagnostics import first_impact_peaks
     cases = {name: case.replace(integrator=name) for name in METHODS}
     for c in cases.values():
         simulate(dataclasses.replace(c, t_end_s=1e-3))        # compile / load the numba cache
@@ -76,10 +84,14 @@ def compare_methods(case, repeats=3) -> dict:
     tights = {name: simulate(dataclasses.replace(c, rtol=c.rtol / 100, atol_m=c.atol_m / 100))
               for name, c in cases.items()}
     ref_peaks = tights["dopri5"].impact_peaks()
+    ref_first = first_impact_peaks(tights["dopri5"])
     out = {}
     for name, res in results.items():
         st = res.stats
         peaks = res.impact_peaks()
+        # the 50 ms window ends in rebounds that part between runs: how far does a nudge of rtol move it?
+        nudged = [simulate(dataclasses.replace(cases[name], rtol=cases[name].rtol * (1 + e))).impact_peaks()
+                  for e in RTOL_NUDGES]
         out[name] = {
             "rtol": cases[name].rtol, "steps": st["steps"], "rejected_steps": st["rejected"],
             "rhs_calls": st["rhs_calls"], "newton_iterations_per_rhs_call": st["newton_iterations"] / st["rhs_calls"],
@@ -88,6 +100,8 @@ def compare_methods(case, repeats=3) -> dict:
             "impact_peak_Fc_N": peaks.tolist(),
             "peak_force_rel_err_vs_tight": float(np.max(np.abs(peaks / tights[name].impact_peaks() - 1.0))),
             "peak_force_rel_err_vs_tight_dopri5": float(np.max(np.abs(peaks / ref_peaks - 1.0))),
+            "peak_force_rel_err_vs_tight_rtol_nudged": float(max(np.max(np.abs(q / ref_peaks - 1.0)) for q in nudged)),
+            "first_impact_rel_err_vs_tight_dopri5": float(np.max(np.abs(first_impact_peaks(res) / ref_first - 1.0))),
             "energy_residual_J": _energy_residual_J(res), "tight_steps": tights[name].stats["steps"],
         }
     return ({"methods": out, "speedup_vs_dopri5": walls["dopri5"] / walls["lawson"],
