@@ -261,8 +261,14 @@ print("worker time of the same 96 drops, IMEX / DOPRI5: "
 # are the same to a few newtons. The same 96 drops took ~36 s of worker time with the IMEX
 # integrator and ~167 s with DOPRI5 in the same session, 4.7× less, from 1.3× per cell (flexible
 # rotor, $\mu_k$ = 0.05) to 7× (rigid rotor, $\mu_k$ = 0.5): the gain grows with the friction, with
-# the whirl's contact forces and so with $\lambda$. The maps of this chapter stay as computed, with
-# DOPRI5; an ensemble rerun with `integrator="imex"` would cost about a fifth of their quarter hour. The speed chapter
+# the whirl's contact forces and so with $\lambda$. The median whirl ratios differ by a few
+# hundredths in the rigid rotor's cells, and there the IMEX ones are the closer: at $\mu_k$ = 0.5 a
+# tight run (rtol $10^{-7}$) whirls at −0.922 × spin, IMEX at its default at −0.931 and DOPRI5 at
+# its default at −0.951 (`docs/speed.md`), so the maps' rigid-rotor whirl ratios carry a bias of
+# about −0.03, far inside the classification's margin. (At $\mu_k$ = 0.4 the flexible rotor's
+# medians differ more because 6 of 8 IMEX drops and 4 of 8 DOPRI5 drops end early at the AMB gap,
+# still in the fast first whirl.) The maps of this chapter stay as computed, with DOPRI5; an
+# ensemble rerun with `integrator="imex"` would cost about a fifth of their quarter hour. The speed chapter
 # (`docs/speed.md`) has the bench numbers of all three integrators.
 
 # %% [markdown]
