@@ -49,7 +49,8 @@ def stable_step_limit(model, omega_rad_s: float) -> float:
 
 
 def lawson_step_limit(model, omega_rad_s: float) -> float:
-    """Largest step [s] of the Lawson scheme (``drop.lawson``): the modes are exact, so only the
+    """Largest step [s] of the Lawson and Lawson-IMEX schemes (``drop.lawson``, ``drop.imex``, whose
+    explicit half is at least as stable on the imaginary axis): the modes are exact, so only the
     explicit gyroscopic term ``omega G`` (spectral radius) is held inside DOPRI5's stability
     region; at most ``LAWSON_MAX_STEP_S``."""
     rho = float(np.max(np.abs(np.linalg.eigvals(model.modal.G)))) if model.modal.G.size else 0.0
