@@ -62,6 +62,9 @@ def test_presets_set_the_paper_and_whirl_cases():
     assert seized.machine.bearing.inner_race_inertia_kg_m2 == 1.0 and seized.mu_kinetic == 0.3
     free = case_from_values(preset_values("whirl: free race, μ_d 0.3", m), m)
     assert free.machine.bearing.inner_race_inertia_kg_m2 == m.bearing.inner_race_inertia_kg_m2
+    # the whirl presets run the Lawson-IMEX integrator (same whirl statistics, ~3x faster); the rest the study's
+    assert free.integrator == seized.integrator == "imex"
+    assert case_from_values(preset_values("paper: no support", m), m).integrator == "dopri5"
     rigid = case_from_values(preset_values("paper-like: rigid rotor, no gyroscopics, no damping", m), m)
     assert (rigid.gyroscopic, rigid.modal_damping_ratio, rigid.n_modes) == (False, 0.0, 2)
     assert len([p for p in PRESETS if p.startswith("paper:")]) == 8
@@ -73,6 +76,7 @@ def test_presets_set_the_paper_and_whirl_cases():
     ({"speed_rpm": 1e9}, "speed_rpm"),
     ({"support": "glue"}, "support"),
     ({"colour": 1}, "colour"),
+    ({"integrator": "rk4"}, "integrator"),
 ])
 def test_bad_values(values, word):
     with pytest.raises(ValueError, match=word):
@@ -195,7 +199,7 @@ def test_time_slider_marks_the_instant(ex):
 
 def test_export_round_trips_through_drop_case(ex, tmp_path):
     ex.set_values({"support": "custom", "ring_thickness_mm": 0.5, "damping_ratio": 0.01, "seized_race": True,
-                   "drop_phase_deg": 90.0, "t_end_s": SHORT})
+                   "drop_phase_deg": 90.0, "t_end_s": SHORT, "integrator": "imex"})
     ex.buttons["export"].click()
     d = ex.exported
     assert {p.name for p in d.iterdir()} == {"case.toml", "figure.png", "result.npz"}
@@ -203,7 +207,7 @@ def test_export_round_trips_through_drop_case(ex, tmp_path):
     loaded = load_case(d / "case.toml")
     s0, s1 = resolve_support(ex.case.machine, ex.case.support), resolve_support(loaded.machine, loaded.support)
     assert (s1.stiffness_N_m, s1.damping_N_s_m) == (s0.stiffness_N_m, s0.damping_N_s_m)
-    assert loaded.machine.bearing.inner_race_inertia_kg_m2 == 1.0
+    assert loaded.machine.bearing.inner_race_inertia_kg_m2 == 1.0 and loaded.integrator == "imex"
     assert {k: v for k, v in loaded.as_dict().items() if k != "machine_path"} == \
         {k: v for k, v in ex.case.as_dict().items() if k != "machine_path"}
     out = tmp_path / "cli"

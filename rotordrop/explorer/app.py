@@ -17,7 +17,7 @@ from ..drop import SimulationError
 from ..params import load_machine
 from . import readout
 from .figure import explorer_figure
-from .settings import (PRESETS, RING_SLIDERS, SLIDERS, SUPPORTS, TOGGLES, case_from_values, case_toml,
+from .settings import (INTEGRATOR_CHOICES, PRESETS, RING_SLIDERS, SLIDERS, SUPPORTS, TOGGLES, case_from_values, case_toml,
                        default_values, preset_values)
 
 __all__ = ["Explorer", "run", "NO_PRESET"]
@@ -85,6 +85,7 @@ class Explorer:
             c[name] = w.FloatSlider(value=v0[name], min=lo, max=hi, step=step, description=f"{label} [{unit}]",
                                     continuous_update=False, readout_format=_FORMATS.get(name, ".3g"), **wide)
         c["support"] = w.Dropdown(options=SUPPORTS, value=v0["support"], description="support", **wide)
+        c["integrator"] = w.Dropdown(options=INTEGRATOR_CHOICES, value=v0["integrator"], description="integrator", **wide)
         for name, label in TOGGLES.items():
             c[name] = w.Checkbox(value=v0[name], description=label, indent=False)
         self.controls = c
@@ -111,7 +112,7 @@ class Explorer:
             button.on_click(getattr(self, f"_on_{k}"))
         left = w.VBox([self.preset, *[c[k] for k in ("speed_rpm", "mu_kinetic", "support", *RING_SLIDERS,
                                                       "air_gap_um", "eccentricity_um", "drop_phase_deg", "t_end_s")],
-                       *[c[k] for k in TOGGLES], w.HBox([self.time_on, self.play]), self.time_ms])
+                       *[c[k] for k in TOGGLES], c["integrator"], w.HBox([self.time_on, self.play]), self.time_ms])
         right = w.VBox([self.message, self.numbers_html, w.HBox(list(self.buttons.values())), self.progress,
                         self.band_html, self.compare_html, self.export_html, self.status])
         self.widget = w.VBox([w.HBox([left, right]), self.image])

@@ -2,7 +2,9 @@
 
 A *values* dict holds what the controls show: the sliders of ``SLIDERS``, the ``support`` choice
 (a configuration of ``data/supports.toml`` or ``"custom"``, a Table 5 Design_1 ring of any
-thickness, Ks by Eq. 21 and Cs by Eq. 22) and the switches of ``TOGGLES``. ``case_from_values``
+thickness, Ks by Eq. 21 and Cs by Eq. 22), the switches of ``TOGGLES`` and the ``integrator``
+(``DropCase.integrator``; the whirl presets take "imex", ~3x faster there with the same whirl
+statistics, chapter 11). ``case_from_values``
 turns it into a ``DropCase``; ``case_toml`` writes that case as a file that
 ``python -m rotordrop drop --case FILE`` reads back into the same drop.
 
@@ -25,7 +27,7 @@ import math
 from ..params import load_machine
 from ..validation import check_choice, check_keys, check_real
 
-__all__ = ["SLIDERS", "TOGGLES", "SUPPORTS", "PRESETS", "default_values", "preset_values",
+__all__ = ["SLIDERS", "TOGGLES", "SUPPORTS", "INTEGRATOR_CHOICES", "PRESETS", "default_values", "preset_values",
            "case_from_values", "case_toml", "SEIZED_RACE_INERTIA_KG_M2"]
 
 #: name -> (label, min, max, step, unit). The air gap stays below the magnetic bearings' 0.2 mm.
@@ -54,15 +56,17 @@ RING_TEMPLATE = "Design_1"
 CUSTOM_SUPPORT = "explorer"
 DEFAULT_T_END_S = 0.2
 SEIZED_RACE_INERTIA_KG_M2 = 1.0
-_KEYS = set(SLIDERS) | set(TOGGLES) | {"support"}
+#: the integrators offered (``DropCase.integrator``): the study's default first
+INTEGRATOR_CHOICES = ("dopri5", "imex", "lawson")
+_KEYS = set(SLIDERS) | set(TOGGLES) | {"support", "integrator"}
 
 _SUPPORT_PRESETS = {"paper: no support": "rigid", **{f"paper: Design_{k}": f"design{k}" for k in range(1, 6)},
                     "paper: Cs1": "Cs1", "paper: Cs2": "Cs2"}
 #: preset name -> the values it changes from ``default_values`` (every other control is reset)
 PRESETS = {
     **{name: {"support": s} for name, s in _SUPPORT_PRESETS.items()},
-    "whirl: free race, μ_d 0.3": {"mu_kinetic": 0.3, "t_end_s": 1.0},
-    "whirl: seized race, μ_d 0.3": {"mu_kinetic": 0.3, "seized_race": True, "t_end_s": 1.0},
+    "whirl: free race, μ_d 0.3": {"mu_kinetic": 0.3, "t_end_s": 1.0, "integrator": "imex"},
+    "whirl: seized race, μ_d 0.3": {"mu_kinetic": 0.3, "seized_race": True, "t_end_s": 1.0, "integrator": "imex"},
     "paper-like: no gyroscopics, no damping": {"gyroscopic": False, "modal_damping": False},
     "paper-like: rigid rotor, no gyroscopics, no damping": {"gyroscopic": False, "modal_damping": False,
                                                             "rigid_rotor": True},
@@ -76,7 +80,7 @@ def default_values(machine=None) -> dict:
             "ring_thickness_mm": 0.76, "damping_ratio": 0.002, "air_gap_um": round(m.operation.air_gap_m * 1e6, 9),
             "eccentricity_um": round(m.operation.eccentricity_m * 1e6, 9), "drop_phase_deg": 0.0,
             "t_end_s": DEFAULT_T_END_S, "seized_race": False, "gyroscopic": True, "modal_damping": True,
-            "rigid_rotor": False}
+            "rigid_rotor": False, "integrator": INTEGRATOR_CHOICES[0]}
 
 
 def preset_values(name: str, machine=None) -> dict:
@@ -94,6 +98,7 @@ def case_from_values(values: dict, machine=None) -> "DropCase":
     v = {**default_values(m), **values}
     o = "explorer"
     support = check_choice(o, "support", v["support"], set(SUPPORTS))
+    integrator = check_choice(o, "integrator", v["integrator"], set(INTEGRATOR_CHOICES))
     t_mm = check_real(o, "ring_thickness_mm", v["ring_thickness_mm"], 0.0, 50.0, lo_open=True)
     zeta = check_real(o, "damping_ratio", v["damping_ratio"], 0.0, 1.0)
     gap = check_real(o, "air_gap_um", v["air_gap_um"], 0.0, 2000.0, lo_open=True, hint="the TDB air gap in micrometres")
@@ -115,7 +120,7 @@ def case_from_values(values: dict, machine=None) -> "DropCase":
     # divide (not multiply by 1e-6) so that 100 um gives exactly the machine's 1e-4 m
     return DropCase(machine=m, support=support, speed_rpm=v["speed_rpm"], t_end_s=v["t_end_s"],
                     eccentricity_m=ecc / 1e6, air_gap_m=gap / 1e6, mu_kinetic=mu_k,   # mu_s: machine's ratio
-                    drop_phase_rad=math.radians(phase), gyroscopic=v["gyroscopic"], **extra)
+                    drop_phase_rad=math.radians(phase), gyroscopic=v["gyroscopic"], integrator=integrator, **extra)
 
 
 def _toml_value(v) -> str:
