@@ -390,16 +390,25 @@ assert err_default < 0.02                    # the issue's accuracy target, on t
 # ### Integrators
 #
 # Three integrators solve the same equations (`DropCase.integrator`), each at its own default
-# tolerance. **"dopri5"** (the default, every study of this book): explicit Dormand–Prince 5(4) on
-# the whole system, its step held below the stability limit of the stiffest kept mode.
-# **"lawson"**: the same tableau after the change of variables $v = e^{-(t - t_n)L} y$ that carries
-# each mode's linear oscillation $L$ exactly, so the step follows the contact and friction only.
-# **"imex"**: the Lawson modes, with the inner races' stick band, the relaxation
-# $\dot\omega_i = -\lambda(\omega_i - \omega_{\mathrm{surface}})$ at
-# $\lambda = R_i^2 F_n \mu_s / (J_i v_{\mathrm{reg}})$, taken implicitly by the L-stable half of an additive
-# Runge–Kutta pair (ARK4(3)6L[2]SA). In whirl, at kN contact forces, $\lambda$ reaches $10^5$–$10^6$
-# s⁻¹ and holds the two explicit schemes near $h \approx 3/\lambda$. Against the tight run, 0.35 s of
-# the reference drop, then 0.3 s of the whirl case ($\mu_k$ = 0.3):
+# tolerance (rtol / atol_m). **"dopri5"** (the default, every study of this book; 1e-5 / 1e-10 m):
+# explicit Dormand–Prince 5(4) on the whole system, its step held below the stability limit of
+# the stiffest kept mode. **"lawson"** (1e-6 / 1e-11 m): the same tableau (its table of
+# coefficients) applied after an integrating factor (Lawson 1967). Write the state as $z$ and its
+# equations as $\dot z = A z + g(z)$, with $A$ the modes' linear part (stiffness and damping, one
+# $2\times2$ block per mode) and $g$ the rest (contact, friction, gyroscopics, gravity, unbalance).
+# The scheme then integrates $w = e^{-(t - t_n)A} z$, so each mode's own oscillation is carried
+# exactly and the step follows the contact and the friction only. **"imex"** (5e-6 / 5e-11 m):
+# the same change of variables, stepped by an implicit–explicit additive Runge–Kutta pair
+# (ARK4(3)6L[2]SA, Kennedy & Carpenter 2003). Everything is explicit except the inner races' stick
+# band. In the band $\mu = \mu_s v_{\mathrm{slip}}/v_{\mathrm{reg}}$, so the race spin relaxes onto
+# the shaft's surface speed, $\dot\omega_i = -\lambda(\omega_i - \omega_{\mathrm{surface}})$ with
+# $\lambda = R_i^2 F_n \mu_s / (J_i v_{\mathrm{reg}})$. That term is taken by the pair's implicit
+# half, which damps a stiff component to zero in one step. $\lambda$ grows with the contact
+# force: $1.4\times10^5$–$4.6\times10^5$ s⁻¹ at 1.2–4 kN in whirl, which holds the two explicit
+# schemes to $h \lesssim 3.3/\lambda$, 7–24 µs (`docs/speed.md`). Below, the three are set
+# against the tight run on 0.35 s of the reference drop, then against each other on 0.3 s of the
+# whirl case ($\mu_k$ = 0.3). Both tables include model assembly in the first wall time, the
+# integration alone in brackets:
 
 # %%
 T_INT = 0.35
@@ -424,15 +433,20 @@ assert whirl_runs["imex"].stats["steps"] < 0.5 * min(whirl_runs[n].stats["steps"
 assert budget_residual(whirl_runs["imex"].energy) < 1e-3 * whirl_runs["imex"].energy["dissipated_friction"][-1]
 
 # %% [markdown]
-# All three give the first impact and the speed loss to 1 % of the tight run. When the bouncing
-# settles into rolling is itself chaotic: a change of rtol by one part in a thousand moves it by
-# ~5 ms with DOPRI5 and ~15 ms with the larger IMEX steps, so it agrees to that spread, not better.
-# In whirl the labels and whirl speed ratios agree, the IMEX integrator takes about a third of the
-# steps of the other two, and its energy budget closes to a fraction of a per mille of the work the
-# friction dissipates (as DOPRI5's does). The same holds for whirl *statistics*, the quantity the
-# design maps rest on: chapter 11 reruns a hundred drops of its maps with "imex" and finds every
-# cell's probability within sampling error. The bench (`python -m rotordrop bench`) times the
-# three; `docs/speed.md` has its numbers.
+# All three give the first impact to ~0.1 % and the speed loss to ≤ 0.06 % of the tight run (asserted
+# to 1 %). Lawson's longer steps make one run's last half "rolling" at TDB1, where the others still
+# call it "bouncing". The regime at 0.35 s is a snapshot of a bouncing that is about to settle, not a
+# converged label. The IMEX run's energy residual, 5e-4 J, is three times DOPRI5's and still
+# about 2 % of the 31 mJ that the fall releases. When the bouncing settles into rolling is
+# itself chaotic. A change of rtol by one part in a thousand moves it by ~5 ms with DOPRI5 and by
+# ~15 ms with the longer IMEX steps (`tests/test_imex.py` averages over such nudges), so the table's
+# rolling times agree to that spread, not better. In whirl the labels and whirl speed ratios agree,
+# and the IMEX integrator takes about a third of the steps of the other two. Its energy budget
+# closes to about 0.15 ‰ of the work the friction dissipates (246 J over the 0.3 s), near DOPRI5's
+# 0.09 ‰. Chapter 11 reruns 96 drops of its maps with "imex" and compares the probability of whirl
+# cell by cell. With 8 drops a cell, that test finds only large differences (about 0.5 in
+# probability), and none is found. The bench (`python -m rotordrop bench`) times the three over 1 s;
+# `docs/speed.md` has its numbers.
 
 # %% [markdown]
 # ### Mode count

@@ -78,10 +78,11 @@ plt.show()
 # the time slider (or the *play* button) mark where the shaft centre, the contact point (a star, with its force) and a mark
 # on the inner race are at that moment, so you can see the race spin up and whether the shaft rolls,
 # bounces or whirls. *Export* writes the case file, the figure and the result. The *integrator*
-# menu picks how the equations are stepped (`DropCase.integrator`): the study's explicit "dopri5",
-# "lawson" (the rotor's modes carried exactly; ~2x faster on a bounce) or "imex" (also the races'
-# stick band implicit; ~3x faster in whirl, with the same whirl statistics: chapter 11). The whirl
-# presets choose "imex": a new 1 s whirl (drop and figure) took 0.7 s here against 1.3 s with "dopri5".
+# menu picks how the equations are stepped (`DropCase.integrator`, chapter 06 section 4): the
+# study's explicit "dopri5", "lawson" (the rotor's modes carried exactly; the integration of a 1 s
+# bounce 2.0× faster in the bench) or "imex" (also the races' stick band implicit; a 1 s whirl 2.9×
+# faster, with the same whirl statistics: chapter 11). The whirl presets choose "imex": a new 1 s
+# whirl, drop and figure together, took 0.7 s here against 1.3 s with "dopri5".
 #
 # Things to try: choose *paper: Design_1* (the thinnest ring) and compare it with *paper: no support*;
 # set *support* to *custom* with a 0.30 mm ring and read why it is refused; choose a whirl preset and

@@ -232,18 +232,21 @@ assert all(c["n_backward_whirl"] >= 15 for lab, c in rg.items() if lab.startswit
 # %% [markdown]
 # ## The same statistics with a faster integrator
 #
-# Whirl is where the default integrator is slowest: an inner race that sticks to the shaft under kN
+# Whirl is where the default integrator is slowest. An inner race that sticks to the shaft under kN
 # contact forces is pulled onto the shaft's surface speed at a rate
-# $\lambda = R_i^2 F_n \mu_s / (J_i v_{\mathrm{reg}})$ of $10^5$–$10^6$ s⁻¹, and an explicit
-# Runge–Kutta stage must keep $h\lambda \lesssim 3$, although nothing in the motion needs such short
-# steps. The optional integrator `DropCase(integrator="imex")` (`rotordrop.drop.imex`) carries the
+# $\lambda = R_i^2 F_n \mu_s / (J_i v_{\mathrm{reg}})$ (chapter 06, section 4), proportional to the
+# contact force: $1.4\times10^5$–$4.6\times10^5$ s⁻¹ at 1.2–4 kN, more in the rigid rotor's harder
+# whirl. An explicit Runge–Kutta stage must keep $h\lambda \lesssim 3.3$, although nothing in the
+# motion needs such short steps. The optional integrator `DropCase(integrator="imex")` (`rotordrop.drop.imex`) carries the
 # rotor's modes exactly, as the Lawson scheme does, and takes that relaxation
 # $-\lambda(\omega_i - \omega_{\mathrm{surface}})$ implicitly (an additive Runge–Kutta pair of order 4,
-# Kennedy & Carpenter's ARK4(3)6L[2]SA, with the L-stable implicit half on the race spin only).
+# Kennedy & Carpenter's ARK4(3)6L[2]SA; its implicit half, which damps a stiff component to zero in
+# one step, takes the race spin only).
 # The no-support cells of the two free-race maps were rerun with it, and with DOPRI5 in the same
 # session, and summarised into `data/tables/whirl_integrator_check.csv` (its header has the commands).
 # A different integrator moves single drops — the whirl is chaotic — so what must hold is the
-# probability, cell by cell, within sampling error of the map:
+# probability, cell by cell, within sampling error of the map. With 8 drops a cell, Fisher's test at
+# the 5 % level detects only large differences, about 0.5 in probability:
 
 # %%
 check = ws.read_table(DATA_DIR / "tables" / "whirl_integrator_check.csv")
@@ -257,18 +260,21 @@ print("worker time of the same 96 drops, IMEX / DOPRI5: "
       f"{worker_s['whirl_integrator_check']:.0f} s / {worker_s['whirl_integrator_check_dopri5']:.0f} s")
 
 # %% [markdown]
-# Every cell agrees (the test is Fisher p ≥ 0.05; here p = 1 in all 12 cells), and the first impacts
-# are the same to a few newtons. The same 96 drops took ~36 s of worker time with the IMEX
-# integrator and ~167 s with DOPRI5 in the same session, 4.7× less, from 1.3× per cell (flexible
-# rotor, $\mu_k$ = 0.05) to 7× (rigid rotor, $\mu_k$ = 0.5): the gain grows with the friction, with
-# the whirl's contact forces and so with $\lambda$. The median whirl ratios differ by a few
-# hundredths in the rigid rotor's cells, and there the IMEX ones are the closer: at $\mu_k$ = 0.5 a
-# tight run (rtol $10^{-7}$) whirls at −0.922 × spin, IMEX at its default at −0.931 and DOPRI5 at
-# its default at −0.951 (`docs/speed.md`), so the maps' rigid-rotor whirl ratios carry a bias of
-# about −0.03, far inside the classification's margin. (At $\mu_k$ = 0.4 the flexible rotor's
-# medians differ more because 6 of 8 IMEX drops and 4 of 8 DOPRI5 drops end early at the AMB gap,
-# still in the fast first whirl.) The maps of this chapter stay as computed, with DOPRI5; an
-# ensemble rerun with `integrator="imex"` would cost about a fifth of their quarter hour. The speed chapter
+# No cell shows a difference (the test is Fisher p ≥ 0.05; here p = 1 in all 12 cells), and the
+# first impacts are the same to a few newtons. The same 96 drops took ~36 s of worker time with the
+# IMEX integrator and ~167 s with DOPRI5 in the same session, 4.7× less. Per cell the gain runs
+# from 1.3× (flexible rotor, $\mu_k$ = 0.05) to 7× (rigid rotor, $\mu_k$ = 0.5) and broadly grows
+# with the friction, that is with the whirl's contact forces and so with $\lambda$ (not steadily:
+# the flexible rotor's drops at $\mu_k$ = 0.4 end early at the AMB gap). The median whirl ratios of
+# the two integrators differ by up to 0.09 in the rigid rotor's cells, far inside the
+# classification's 0.05 margin on |ratio|. One drop checked against a tight run (rigid rotor,
+# $\mu_k$ = 0.5, rtol $10^{-7}$: −0.922 × spin) has IMEX at its default at −0.931 and DOPRI5 at its
+# default at −0.951 (`docs/speed.md`); whether the maps' ratios are biased as a whole is not
+# established by one drop. (At $\mu_k$ = 0.4 the flexible rotor's medians differ more because 6 of 8
+# IMEX drops and 4 of 8 DOPRI5 drops end early at the AMB gap, still in the fast first whirl.) The
+# maps of this chapter stay as computed, with DOPRI5. This check covers the free-race cells without
+# support only; with a seized race there is no fast race spin to take implicitly, so those cells
+# would gain less. The speed chapter
 # (`docs/speed.md`) has the bench numbers of all three integrators.
 
 # %% [markdown]

@@ -2,9 +2,9 @@
 
 Whirl is where the other two integrators slow down. There an inner race sticks to the shaft
 under kN contact forces, and the friction law's stick band pulls its spin onto the shaft's
-surface speed at a rate ``lambda = R_i^2 F_n mu_s / (J_i v_reg)`` of 1e5-3e5 1/s
+surface speed at a rate ``lambda = R_i^2 F_n mu_s / (J_i v_reg)`` of 1.4e5-4.6e5 1/s
 (``stiffness.stick_band_rate``): an explicit stage must keep ``h lambda`` within ~3, i.e.
-10-20 us steps, although nothing in the motion needs them (``stiffness.step_limits``). An
+7-24 us steps at 1.2-4 kN, although nothing in the motion needs them (``stiffness.step_limits``). An
 integrating factor ``exp(-lambda h)`` (Lawson) on the race spin does not help: it is not stiffly
 accurate and weights the large, balanced remainder ``lambda omega_eq`` wrongly once
 ``lambda h >> 1``.
@@ -24,12 +24,13 @@ balance ``lambda_b omega_surface`` explicit loses the stiff limit once the surfa
 Fourth order with a third-order embedded estimate; the explicit tableau has no first-same-as-last
 stage, so a step costs five stage evaluations and one at the new state (six, like DOPRI5).
 
-Accuracy and cost against the other two, same runs (``python -m rotordrop bench``, docs/speed.md):
-at the tolerance the whirl maps were made with (rtol 1e-5, atol 1e-10 m) the whirl case takes
-~22 000 steps where DOPRI5 takes ~62 000 and Lawson ~60 000; at rtol 1e-6 all three need
-~50 000-68 000 (the orbit's own harmonics then set the step). The first impact is within 0.1 %
-of a tight run at rtol 1e-5, but the later rebounds part after ~20 ms, so the 50 ms
-``impact_peaks`` window needs rtol 1e-6 (``DropCase(integrator="imex", rtol=1e-6, atol_m=1e-11)``).
+Accuracy and cost against the other two (``python -m rotordrop bench``, docs/speed.md): the
+bench's 1 s whirl case takes 21 468 steps at this integrator's default (rtol 5e-6, atol 5e-11 m)
+where DOPRI5 at its default takes 61 773 and Lawson 68 231, with the same labels and an energy
+residual of 0.036 J against DOPRI5's 0.041 J; at rtol 1e-6 it needs ~32 000 (the orbit's own
+harmonics then set the step). The first impact is within 0.1 % of a tight run, but the later
+rebounds part after ~20 ms, so the 50 ms ``impact_peaks`` window is not converged at the default
+(rtol 1e-6, atol 1e-11 m brings it to 0.05 %).
 """
 from __future__ import annotations
 

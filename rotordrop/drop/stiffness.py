@@ -11,8 +11,8 @@ inner-race spin states, and sets them beside the closed form of the friction law
     d(omega_i')/d(omega_i) = -R_i^2 F_n mu'(v_slip) / J_i,      mu' = mu_s / v_reg in the band
 
 (race spin ``J_i omega_i' = R_i mu(v) F_n``, slip speed ``v = ... - R_i omega_i``, Eqs. 9-13).
-In a rolling drop that rate is ~6e3-1.5e4 1/s; in dry-friction whirl, at kN contact forces, 1e5-3e5
-1/s, and it holds the Lawson step at its explicit limit, 10-20 us, while the remainder without
+In a rolling drop that rate is ~6e3-1.5e4 1/s; in dry-friction whirl, at 1.2-4 kN contact forces, 1.4e5-4.6e5
+1/s, and it holds the Lawson step at its explicit limit, 7-24 us, while the remainder without
 the two race-spin states would be stable to ~250 us. A Lawson factor ``exp(-lambda h)`` on the
 race spin does not lift that limit (the integrating factor is not stiffly accurate: for
 ``lambda h >> 1`` it weights the large, balanced remainder ``lambda omega_eq`` by the tableau's
