@@ -60,11 +60,6 @@ def _interleaved(cases: dict, repeats: int) -> tuple:
     return {name: statistics.median(w) for name, w in walls.items()}, results
 
 
-def _energy_residual_J(res) -> float:
-    total = res.energy["total"]
-    return float(np.max(np.abs(total - total[0])))
-
-
 #: the integrators the bench sets side by side (``DropCase.integrator``)
 METHODS = ("lawson", "dopri5", "imex")
 
@@ -76,7 +71,8 @@ RTOL_NUDGES = (-1e-3, 1e-3)
 def compare_methods(case, repeats=3) -> dict:
     """Every integrator of ``METHODS`` on ``case`` (same run, interleaved repeats)."""
     from .drop import simulate
-    from .drop.diagnostics import first_impact_peaks
+    from .drop.diagnostics import first_impact_peaks, impact_peak_error
+    from .drop.energy import budget_residual
     cases = {name: case.replace(integrator=name) for name in METHODS}
     for c in cases.values():
         simulate(dataclasses.replace(c, t_end_s=1e-3))        # compile / load the numba cache
@@ -98,25 +94,15 @@ def compare_methods(case, repeats=3) -> dict:
             "wall_s": walls[name], "real_time_factor": case.t_end_s / walls[name],
             "us_per_step": 1e6 * walls[name] / st["steps"],
             "impact_peak_Fc_N": peaks.tolist(),
-            "peak_force_rel_err_vs_tight": float(np.max(np.abs(peaks / tights[name].impact_peaks() - 1.0))),
-            "peak_force_rel_err_vs_tight_dopri5": float(np.max(np.abs(peaks / ref_peaks - 1.0))),
+            "peak_force_rel_err_vs_tight": impact_peak_error(res, tights[name]),
+            "peak_force_rel_err_vs_tight_dopri5": impact_peak_error(res, tights["dopri5"]),
             "peak_force_rel_err_vs_tight_rtol_nudged": float(max(np.max(np.abs(q / ref_peaks - 1.0)) for q in nudged)),
             "first_impact_rel_err_vs_tight_dopri5": float(np.max(np.abs(first_impact_peaks(res) / ref_first - 1.0))),
-            "energy_residual_J": _energy_residual_J(res), "tight_steps": tights[name].stats["steps"],
+            "energy_residual_J": budget_residual(res.energy), "tight_steps": tights[name].stats["steps"],
         }
     return ({"methods": out, "speedup_vs_dopri5": walls["dopri5"] / walls["lawson"],
              "imex_speedup_vs_dopri5": walls["dopri5"] / walls["imex"]},
             results[case.integrator], tights[case.integrator])
-
-
-def _kernel_window(case, repeats):
-    """Median integration wall time (model assembly excluded) over ``repeats`` runs."""
-    from .drop import simulate
-    walls, res = [], None
-    for _ in range(repeats):
-        res = simulate(case)
-        walls.append(res.stats["wall_s"])
-    return statistics.median(walls), res
 
 
 def where_the_time_goes(case, repeats=3) -> dict:
@@ -180,6 +166,7 @@ def race_predictor_speed(case, repeats=3) -> dict:
     import importlib
 
     from .drop import classify
+    from .drop.energy import budget_residual
     sim = importlib.import_module("rotordrop.drop.simulate")
     cases = {"reference": case, "whirl": case.replace(mu_kinetic=0.3, drop_phase_rad=0.0)}
     keep = sim.RACE_PREDICTOR
@@ -204,7 +191,7 @@ def race_predictor_speed(case, repeats=3) -> dict:
                "wall_s_off": w_old, "wall_s_on": w_new, "speedup": w_old / w_new,
                "steps_off": old.stats["steps"], "steps_on": new.stats["steps"],
                "impact_peak_rel_change": float(np.max(np.abs(new.impact_peaks() / old.impact_peaks() - 1.0))),
-               "energy_residual_J_off": _energy_residual_J(old), "energy_residual_J_on": _energy_residual_J(new)}
+               "energy_residual_J_off": budget_residual(old.energy), "energy_residual_J_on": budget_residual(new.energy)}
         if name == "whirl":
             row["label_off"], row["label_on"] = list(classify(old).label), list(classify(new).label)
         out[name] = row
@@ -284,7 +271,7 @@ def run_bench(t_end_s=1.0, repeats=3, baseline_window_s=0.012, machine=None) -> 
     err_full = max(abs(pk[f"peak_Fc_TDB{b}_N"] / pt[f"peak_Fc_TDB{b}_N"] - 1.0) for b in (1, 2))
     err = float(np.max(np.abs(res.impact_peaks() / tight.impact_peaks() - 1.0)))
     window = dataclasses.replace(case, t_end_s=baseline_window_s)
-    kwall, _ = _kernel_window(window, repeats)
+    kwall = _interleaved({"window": window}, repeats)[0]["window"]
     bwall, bsteps = baseline_solve_ivp(window)
     cost = where_the_time_goes(case, repeats)
     whirl = whirl_speed(case, repeats)
@@ -320,13 +307,14 @@ def run_bench(t_end_s=1.0, repeats=3, baseline_window_s=0.012, machine=None) -> 
 def whirl_speed(case, repeats) -> dict:
     """Real-time factor of the bench's whirl case: ``case`` with a free race at mu_kinetic 0.3."""
     from .drop import classify
+    from .drop.energy import budget_residual
     whirl = case.replace(mu_kinetic=0.3, drop_phase_rad=0.0)
     cases = {name: whirl.replace(integrator=name) for name in METHODS}
     walls, results = _interleaved(cases, repeats)
     res = results[whirl.integrator]
     out = {"whirl_real_time_factor": whirl.t_end_s / walls[whirl.integrator], "whirl_wall_s": walls[whirl.integrator],
            "whirl_steps": res.stats["steps"], "whirl_label": list(classify(res).label),
-           "whirl_energy_residual_J": _energy_residual_J(res),
+           "whirl_energy_residual_J": budget_residual(res.energy),
            "whirl_speedup_vs_dopri5": walls["dopri5"] / walls["lawson"],
            "whirl_imex_speedup_vs_dopri5": walls["dopri5"] / walls["imex"]}
     for name in ("lawson", "imex"):
@@ -334,7 +322,7 @@ def whirl_speed(case, repeats) -> dict:
         out.update({f"whirl_{name}_real_time_factor": whirl.t_end_s / walls[name],
                     f"whirl_{name}_steps": r.stats["steps"], f"whirl_{name}_label": list(classify(r).label),
                     f"whirl_{name}_whirl_speed_ratio": [float(x) for x in classify(r).whirl_speed_ratio],
-                    f"whirl_{name}_energy_residual_J": _energy_residual_J(r)})
+                    f"whirl_{name}_energy_residual_J": budget_residual(r.energy)})
     out["whirl_step_limits"] = whirl_step_limits(cases["lawson"])
     return out
 

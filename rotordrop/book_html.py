@@ -31,9 +31,9 @@ _CSS_URL = re.compile(r"url\(\s*[\"']?\s*((?:https?:)?//[^)\"']*)", re.I)
 _CSS_IMPORT = re.compile(r"@import\s+[\"']((?:https?:)?//[^\"']*)", re.I)
 
 
-
 class BookBuildError(RuntimeError):
     """The book did not build (a Sphinx warning under ``strict``, a missing page, a remote load)."""
+
 
 def _write_if_changed(path: Path, data: bytes) -> bool:
     if path.exists() and path.read_bytes() == data:

@@ -51,7 +51,7 @@ import numpy as np
 from .validation import check_real
 
 __all__ = ["penetration", "normal_force", "normal_force_derivative", "friction_coefficient",
-           "friction_coefficient_slope", "slip_velocity", "contact_force", "check_contact", "normal_force_curve",
+           "friction_coefficient_slope", "stick_band_rate", "slip_velocity", "contact_force", "check_contact", "normal_force_curve",
            "friction_curve", "hertz_line_penetration", "hertz_line_contact_force"]
 
 
@@ -131,6 +131,22 @@ def friction_coefficient_slope(v_slip, mu_kinetic, mu_static, v_reg):
     if a <= v_reg:
         return mu_static / v_reg
     return -(mu_static - mu_kinetic) / v_reg * math.exp(-(a - v_reg) / v_reg)
+
+
+def stick_band_rate(normal_force_N, mu_slope, race_radius, race_inertia):
+    """How fast friction pulls an inner race's spin onto the shaft's surface speed [1/s]:
+    ``R_i^2 F_n mu' / J_i``, with ``mu'`` the friction law's slope at the slip speed
+    (``friction_coefficient_slope``; ``mu_s / v_reg`` in the stick band).
+
+    The race spin obeys ``J_i omega_i' = R_i mu(v) F_n`` with ``v = ... - R_i omega_i``
+    (Eqs. 10-12), so ``d(omega_i')/d(omega_i) = -R_i^2 F_n mu' / J_i``.
+
+    Half the paper rotor's weight on a race in the stick band (mu_s = 0.15, v_reg = 0.05 m/s):
+
+    >>> round(stick_band_rate(157.0, 0.15 / 0.05, 0.03, 7.04e-5))         # 1/s: a 166 us time constant
+    6021
+    """
+    return race_radius ** 2 * normal_force_N * mu_slope / race_inertia
 
 
 def slip_velocity(nx, ny, vx_rel, vy_rel, omega_shaft, omega_race, shaft_radius, race_radius):

@@ -24,10 +24,11 @@ from .drop.diagnostics import (classify, first_impact_peaks, impact_peak, impact
                                race_catch_up_time, race_offset_rate, rolling_time, speed_loss, surface_speed_ratio,
                                time_force_exceeds)
 from .drop.energy import budget_residual
+from .fe import DEFAULT_CUTOFF_HZ
 from .drop.estimates import (displacement_requirement, fall_energy, impact_speed, synchronous_whirl_force,
                              unbalance_force)
 from .life import dynamic_load_rating
-from .units import rad_s_to_rpm
+from .units import rad_s_to_rpm, rpm_to_rad_s
 
 __all__ = ["DROP_ASSUMPTIONS", "PAPER_FORCES", "method_choices", "assumptions", "run_cost", "fig9_paper_lines",
            "fig10_notes", "spin_down", "energy_at_end", "impact_estimate", "force_requirements",
@@ -98,17 +99,19 @@ def method_choices(machine, scales: dict, n_modes: int, polar_inertia_kg_m2: flo
                                                            "stable_step_s"))
     W, F_hi, v_reg = W_b[0], high_force_N, machine.contact.slip_velocity_reg_m_s
     rows = [
-        (f"**modal reduction**, {n_modes} planar modes per plane (all below 5 kHz)",
-         "292 FE DOF are far more than the contact can excite; the cut-off is ~10× the rotor's bounce on its TDBs",
+        (f"**modal reduction**, {n_modes} planar modes per plane (all below {DEFAULT_CUTOFF_HZ / 1e3:g} kHz)",
+         f"{scales['fe_dof']} FE DOF are far more than the contact can excite; the cut-off is ~10× the rotor's "
+         "bounce on its TDBs",
          f"free-free modes {', '.join(f'{v:.0f}' for v in ff[2:n_modes])} Hz (first bending {ff[2]:.0f} Hz vs "
-         f"300 Hz spin); bounce on the TDBs ≈ {f_bounce:.0f} Hz; convergence in §4"),
+         f"{scales['spin_hz']:.0f} Hz spin); bounce on the TDBs ≈ {f_bounce:.0f} Hz; convergence in §4"),
         ("**gyroscopics at the current speed**",
          "Eq. 1 has $\\omega G$; the paper dropped it, we keep it (one matrix-vector product per call)",
          f"$J_p$ = {polar_inertia_kg_m2:.4f} kg m² from the FE geometry"),
         ("**quasi-static (massless) inner race**, Newton each call",
          f"a {machine.bearing.inner_race_mass_kg * 1e3:.0f} g ring between contact and ball set rings at "
          f"{f_race[W] / 1e3:.0f}–{f_race[F_hi] / 1e3:.0f} kHz; resolving it explicitly needs $h\\omega \\lesssim 1$, "
-         f"i.e. steps of {1e6 / (2 * math.pi * f_race[F_hi]):.0f} µs or less (against the ~40 µs used), while its "
+         f"i.e. steps of {1e6 / (2 * math.pi * f_race[F_hi]):.0f} µs or less (against the ~{h_stable * 1e6:.0f} µs "
+         "used), while its "
          f"inertia force at the {f_bounce:.0f} Hz bounce is $(f_b/f_r)^2$ ≈ {100 * (f_bounce / f_race[W]) ** 2:.2f} % "
          "of the spring force",
          f"series stiffness {k_series[W][2]:.2e} N/m at {W:.0f} N, {k_series[F_hi][2]:.2e} N/m at {F_hi / 1e3:g} kN"),
@@ -339,7 +342,6 @@ def spin_energy_and_rating(machine, polar_inertia_kg_m2: float) -> str:
     >>> print(spin_energy_and_rating(load_machine(), 0.05).splitlines()[2])        # 1/2 0.05 kg m^2 (1885 rad/s)^2
     | spin energy of the rotor $\\tfrac12 J_p\\Omega_0^2$ [kJ] | 88.8 |
     """
-    from .units import rpm_to_rad_s
     brg = machine.bearing
     omega0 = rpm_to_rad_s(machine.operation.speed_rpm)
     I_r = machine.rotor.transverse_inertia_kg_m2
@@ -538,7 +540,7 @@ def claims(result, wall_s: float, *, estimate_N, rolling_times, peak_error: floa
          _pair(per_tdb(pk, "peak_Fc_{}_N") / 1e3, ".2f"),
          "121 / 103 (Fig. 10); 18.07 / 14.19 (Fig. 12); 18 070 = 1.807e7 N (Concl.)"),
         ("first impact, TDB1 / TDB2 [kN]", _pair(first / 1e3, ".2f"), "—"),
-        ("hand estimate ½ m_b v² into the series spring [kN]", _pair(np.asarray(estimate_N) / 1e3, ".2f"), "—"),
+        ("hand estimate: ½ m_b v² and gravity's work into the series spring [kN]", _pair(np.asarray(estimate_N) / 1e3, ".2f"), "—"),
         ("races rolling after [s]", _pair(rolling_times, ".3f"), "—"),
         (f"rotor speed after {float(np.asarray(result.t)[-1]):g} s [rpm]", f"{rad_s_to_rpm(result.rotor_speed_rad_s[-1]):.1f}", "—"),
         ("whirl, reference drop", "none: bouncing, then rolling at the bottom", "none: erratic bouncing"),

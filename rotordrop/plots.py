@@ -6,6 +6,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .units import RPM_PER_RAD_S
+
 TDB_LABEL = ("TDB1 (front, paper node 13)", "TDB2 (rear, paper node 70)")
 
 
@@ -123,7 +125,7 @@ def contact_force(result, bearing: int, ax=None, friction=False, **kw):
 def speeds(result, ax=None, rpm=True):
     """Rotor and inner-race spin speeds against time (raw angular speeds of each body)."""
     ax = _ax(ax)
-    k = 60 / (2 * np.pi) if rpm else 1.0
+    k = RPM_PER_RAD_S if rpm else 1.0
     ax.plot(result.t, result.rotor_speed_rad_s * k, label="rotor")
     for b in range(2):
         ax.plot(result.t, result.race_speed_rad_s[:, b] * k, label=f"inner race TDB{b + 1}")
@@ -290,7 +292,7 @@ def spin_histories(result, shaft_radius_m, race_radius_m, fig=None):
     import matplotlib.pyplot as plt
     fig = fig or plt.figure(figsize=(14, 4.2))
     axs = fig.subplots(1, 3)
-    rpm = 60 / (2 * np.pi)
+    rpm = RPM_PER_RAD_S
     t = np.asarray(result.t)
     w = np.asarray(result.rotor_speed_rad_s)
     ax = axs[0]

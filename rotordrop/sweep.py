@@ -46,7 +46,6 @@ Grid files (``python -m rotordrop sweep GRID.toml``)::
 from __future__ import annotations
 
 import dataclasses
-import json
 import os
 import sys
 import tempfile

@@ -35,8 +35,9 @@ import math
 import statistics
 from pathlib import Path
 
-__all__ = ["cell", "fisher_p", "integrator_agreement", "agreement_table", "design_ranking", "reachable", "map_matrix", "onset_curve", "wilson_interval", "drop_outcome", "cell_key", "load_rows", "summarise", "write_table",
-           "read_table", "synthetic_row", "CELL_FIELDS", "TABLE_COLUMNS", "REGENERATE"]
+__all__ = ["cell", "fisher_p", "integrator_agreement", "agreement_table", "design_ranking", "reachable",
+           "map_matrix", "onset_curve", "wilson_interval", "drop_outcome", "cell_key", "load_rows", "summarise",
+           "write_table", "read_table", "synthetic_row", "CELL_FIELDS", "TABLE_COLUMNS", "REGENERATE"]
 
 #: the fields that name a cell (the drop phase is what varies inside one)
 CELL_FIELDS = ("grid", "rotor", "race", "support", "mu_kinetic", "n_modes", "rtol", "slip_velocity_reg_m_s")
@@ -337,8 +338,8 @@ def reachable(cells, force_N, grids=None) -> list:
 def integrator_agreement(cells, reference_cells, alpha: float = 0.05) -> list:
     """The cells of a rerun (another integrator, ``cells``) beside the committed ones they repeat.
 
-    Cells are paired on rotor, race, support and mu_k (the reference's ``whirl_map_*`` and
-    ``whirl_onset_*`` cells of the same rtol, n_modes aside). Per pair: the backward-whirl counts
+    Cells are paired on rotor, race, support and mu_k with the reference's ``whirl_map_*`` cells
+    (whatever their rtol and n_modes columns say). Per pair: the backward-whirl counts
     ``k / n`` of both, Fisher's two-sided p for "same probability" (:func:`fisher_p`), ``agrees``
     = p >= ``alpha``, the median whirl speed ratios and first-impact peaks, and the worker time of
     each cell (``wall_s``).

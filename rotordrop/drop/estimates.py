@@ -21,7 +21,7 @@ from .. import bearing, contact
 from ..fe import Rotor
 from ..fe.reduction import planar_frequencies
 from ..params import GRAVITY_M_S2
-from ..units import rpm_to_rad_s
+from ..units import rpm_to_hz, rpm_to_rad_s
 from .energy import ball_set_potential_energy, contact_potential_energy
 
 __all__ = ["SeriesSpring", "static_loads", "series_spring", "impact_force_estimate",
@@ -254,8 +254,9 @@ def method_scales(machine, n_modes: int, rotor=None, high_force_N: float = 2000.
         static load and at ``high_force_N``; ``race_ring_hz`` {force: the massive inner race's
         ring frequency between its two springs in parallel}; ``bounce_hz`` (TDB1's mass share on
         the series spring at its static load); ``surface_speed_m_s`` (shaft at 18 000 rpm);
-        ``stick_rate_1_s`` {v_reg: R_i^2 mu_s F_n / (J_i v_reg)} and ``stable_step_s``
-        (1 / the stiffest kept mode, the explicit step cap).
+        ``stick_rate_1_s`` {v_reg: R_i^2 mu_s F_n / (J_i v_reg)}, ``stable_step_s``
+        (1 / the stiffest kept mode, the explicit step cap), ``fe_dof`` (DOF of the FE rotor) and
+        ``spin_hz`` (the operating speed).
 
     >>> from rotordrop.params import load_machine
     >>> s = method_scales(load_machine(), 7)
@@ -277,10 +278,12 @@ def method_scales(machine, n_modes: int, rotor=None, high_force_N: float = 2000.
         k_series[F] = (kc, kb, 1 / (1 / kc + 1 / kb))
     # the race sits between two springs to (much heavier) shaft and outer race: in parallel on it
     f_race = {F: math.sqrt((k[0] + k[1]) / brg.inner_race_mass_kg) / (2 * math.pi) for F, k in k_series.items()}
-    lam = {v: R_i ** 2 * machine.contact.mu_static * W_b[0] / (brg.inner_race_inertia_kg_m2 * v)
-           for v in STICK_BANDS_M_S}
+    mu_k, mu_s = machine.contact.mu_kinetic, machine.contact.mu_static
+    lam = {v: contact.stick_band_rate(W_b[0], contact.friction_coefficient_slope(0.0, mu_k, mu_s, v), R_i,
+                                      brg.inner_race_inertia_kg_m2) for v in STICK_BANDS_M_S}
     return {"free_free_hz": ff, "static_load_N": W_b, "mass_share_kg": m_b, "k_series": k_series,
             "race_ring_hz": f_race,
             "bounce_hz": math.sqrt(k_series[W_b[0]][2] / m_b[0]) / (2 * math.pi),
             "surface_speed_m_s": rpm_to_rad_s(machine.operation.speed_rpm) * R_s,
-            "stick_rate_1_s": lam, "stable_step_s": 1.0 / (2 * np.pi * ff[n_modes - 1])}
+            "stick_rate_1_s": lam, "stable_step_s": 1.0 / (2 * np.pi * ff[n_modes - 1]),
+            "fe_dof": rotor.n_dof, "spin_hz": rpm_to_hz(machine.operation.speed_rpm)}

@@ -44,12 +44,13 @@ from .. import contact
 from .kernel import (ERR_FAILED, clamp_step, error_norm, failure_code, next_step_size, rejected_step_size,
                      rhs_split, state_offsets)
 from .layout import A_DX, A_DY, A_FN, A_ITER, A_VSLIP, AUX_PER_BEARING, BUFFER_FULL, DONE, RHS_NEWTON_FAILED
-from .lawson import KEEP_STEP_FACTOR, stage_propagators
+from .lawson import KEEP_STEP_FACTOR, map_modal, stage_propagators, to_frame, to_physical
 from .recording import ROWS, accept_step
 
 __all__ = ["STAGES", "ERROR_EXPONENT", "ark436_tableau", "integrate_imex"]
 
 friction_coefficient_slope = nb.njit(cache=True)(contact.friction_coefficient_slope)
+stick_band_rate = nb.njit(cache=True)(contact.stick_band_rate)
 
 STAGES = 6
 #: -1 / (order of the embedded estimate + 1)
@@ -96,10 +97,10 @@ def ark436_tableau(exact: bool = False) -> tuple:
 
 
 @nb.njit(cache=True)
-def stick_band_rate(p, fn_N, v_slip_m_s):
-    """``R_i^2 F_n mu'(v) / J_i`` [1/s]: how fast friction pulls a race's spin (``stiffness.stick_band_rate``)."""
+def race_spin_rate(p, fn_N, v_slip_m_s):
+    """``contact.stick_band_rate`` of a race carrying ``fn_N`` at slip speed ``v_slip_m_s`` [1/s]."""
     slope = friction_coefficient_slope(v_slip_m_s, p.mu_kinetic, p.mu_static, p.slip_velocity_reg_m_s)
-    return p.race_bore_radius_m ** 2 * fn_N * slope / p.race_inertia_kg_m2
+    return stick_band_rate(fn_N, slope, p.race_bore_radius_m, p.race_inertia_kg_m2)
 
 
 @nb.njit(cache=True)
@@ -109,7 +110,7 @@ def race_spin_rates(p, aux, lam):
         lam[b] = 0.0
         fn = aux[AUX_PER_BEARING * b + A_FN]
         if fn > 0.0:
-            lam[b] = max(0.0, stick_band_rate(p, fn, aux[AUX_PER_BEARING * b + A_VSLIP]))
+            lam[b] = max(0.0, race_spin_rate(p, fn, aux[AUX_PER_BEARING * b + A_VSLIP]))
 
 
 @nb.njit(cache=True)
@@ -149,18 +150,6 @@ def surface_spin(y, m, p, off, nrm, b):
         vx -= y[off.race + 4 * b + 2]
         vy -= y[off.race + 4 * b + 3]
     return (-nrm[b, 1] * vx + nrm[b, 0] * vy + y[off.w] * p.shaft_radius_m) / p.race_bore_radius_m
-
-
-@nb.njit(cache=True)
-def _to_physical(ytmp, Ef, row0, N, out):
-    """``out`` = ``ytmp`` with each modal pair moved by ``exp(c h L)`` (rows ``row0 + k`` of ``Ef``)."""
-    for i in range(2 * N, ytmp.shape[0]):
-        out[i] = ytmp[i]
-    for k in range(N):
-        r = row0 + k
-        a, v = ytmp[k], ytmp[N + k]
-        out[k] = Ef[r, 0] * a + Ef[r, 1] * v
-        out[N + k] = Ef[r, 2] * a + Ef[r, 3] * v
 
 
 @nb.njit(cache=True)
@@ -218,7 +207,7 @@ def integrate_imex(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec_t
                 for j in range(s):
                     acc += AE[s, j] * KE[j, i]
                 ytmp[i] = y[i] + h * acc
-            _to_physical(ytmp, Ef, s * N, N, yphys)
+            to_physical(ytmp, Ef, s * N, N, yphys)
             for b in range(2):         # the implicit race spin, onto the stage's surface speed
                 i = iwi + b
                 acc = 0.0
@@ -237,11 +226,7 @@ def integrate_imex(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec_t
                 rel = ytmp[iwi + b] - wsurf[b]
                 KE[s, iwi + b] += lam[b] * rel
                 KI[s, b] = -lam[b] * rel
-            for k in range(N):         # back to the frame of t_n (the displacement rows of N are zero)
-                r = s * N + k
-                nv = KE[s, N + k]
-                KE[s, k] = Eb[r, 1] * nv
-                KE[s, N + k] = Eb[r, 3] * nv
+            to_frame(KE[s], Eb, s * N, N)
         for i in range(n):
             acc = 0.0
             e = 0.0
@@ -259,11 +244,8 @@ def integrate_imex(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec_t
                 e += (B[j] - BH[j]) * KI[j, b]
             ytmp[i] += h * acc
             evec[i] += h * e
-        _to_physical(ytmp, Ef, r_end, N, ynew)
-        for k in range(N):             # the error of the transformed variables, mapped to t_{n+1}
-            a, v = evec[k], evec[N + k]
-            evec[k] = Ef[r_end + k, 0] * a + Ef[r_end + k, 1] * v
-            evec[N + k] = Ef[r_end + k, 2] * a + Ef[r_end + k, 3] * v
+        to_physical(ytmp, Ef, r_end, N, ynew)
+        map_modal(evec, Ef, r_end, N)  # the error of the transformed variables, mapped to t_{n+1}
         for i in range(n):
             if not math.isfinite(ynew[i]):
                 bad = True

@@ -606,14 +606,11 @@ def integrate(y, t, t_end, h, rtol, atol, p, m, race_guess,
             rec_aux[nrec, :] = aux1
             nrec += 1
             reject_streak = 0
-            if aux1[A_PEN] > p.max_penetration_m or aux1[AUX_PER_BEARING + A_PEN] > p.max_penetration_m:
+            stop = physical_stop(y, aux1, p, phi_amb)
+            if stop:
                 for i in range(n):
                     k1[i] = K[0, i]
-                return STOP_PENETRATION, t, h, nrec
-            if amb_gap_reached(y, phi_amb, p.amb_air_gap_m):
-                for i in range(n):
-                    k1[i] = K[0, i]
-                return STOP_AMB, t, h, nrec
+                return stop, t, h, nrec
             h = next_step_size(h, err, ERROR_EXPONENT, 1.0)
         else:
             reject_streak += 1
@@ -698,6 +695,18 @@ def stage_input(y, K, CA, s, h, out):
         for j in range(s):
             acc += CA[s, j] * K[j, i]
         out[i] = y[i] + h * acc
+
+
+@nb.njit(cache=True)
+def physical_stop(y, aux, p, phi_amb):
+    """The physical end a state has reached: ``STOP_PENETRATION`` (a shaft/race penetration past
+    the stated ``p.max_penetration_m``), ``STOP_AMB`` (the shaft at an AMB node at
+    ``p.amb_air_gap_m``), or 0 (neither). Every integrator checks its accepted states with it."""
+    if aux[A_PEN] > p.max_penetration_m or aux[AUX_PER_BEARING + A_PEN] > p.max_penetration_m:
+        return STOP_PENETRATION
+    if amb_gap_reached(y, phi_amb, p.amb_air_gap_m):
+        return STOP_AMB
+    return 0
 
 
 @nb.njit(cache=True)

@@ -23,8 +23,8 @@ import numba as nb
 import numpy as np
 
 from ..validation import check_int, check_real
-from .kernel import amb_gap_reached, rhs
-from .layout import A_PEN, AUX_PER_BEARING, DONE, FAIL_NONFINITE, N_AUX, STOP_AMB, STOP_PENETRATION, state_offsets
+from .kernel import physical_stop, rhs
+from .layout import AUX_PER_BEARING, DONE, FAIL_NONFINITE, N_AUX, STOP_AMB, STOP_PENETRATION, state_offsets
 from .model import build_model
 
 __all__ = ["simulate_lagged"]
@@ -85,13 +85,7 @@ def _lagged_loop(y, dt, n_steps, stride, p, m, race_guess, phi_amb, off, rec_t, 
         for i in range(n):
             if not math.isfinite(y[i]):
                 finite = False
-        code = DONE
-        if not finite:
-            code = FAIL_NONFINITE
-        elif aux[A_PEN] > p.max_penetration_m or aux[AUX_PER_BEARING + A_PEN] > p.max_penetration_m:
-            code = STOP_PENETRATION
-        elif amb_gap_reached(y, phi_amb, p.amb_air_gap_m):
-            code = STOP_AMB
+        code = FAIL_NONFINITE if not finite else physical_stop(y, aux, p, phi_amb)
         if (step + 1) % stride == 0 or code != DONE or step == n_steps - 1:
             if nrec < rec_t.shape[0]:
                 rec_t[nrec] = t + dt

@@ -108,14 +108,7 @@ def integrate_lawson(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec
         newton_bad = False
         for s in range(1, 7):
             stage_input(y, K, CA, s, h, ytmp)
-            # to physical variables: Y = exp(c h L) V on every modal pair
-            for i in range(2 * N, n):
-                yphys[i] = ytmp[i]
-            for k in range(N):
-                r = s * N + k
-                a, v = ytmp[k], ytmp[N + k]
-                yphys[k] = Ef[r, 0] * a + Ef[r, 1] * v
-                yphys[N + k] = Ef[r, 2] * a + Ef[r, 3] * v
+            to_physical(ytmp, Ef, s * N, N, yphys)       # Y = exp(c h L) V on every modal pair
             st = rhs_split(t + CC[s] * h, yphys, p, m, race_guess, K[s], auxs, False)
             stats[2] += 1
             stats[3] += abs(auxs[A_ITER]) + abs(auxs[AUX_PER_BEARING + A_ITER])
@@ -124,23 +117,14 @@ def integrate_lawson(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec
             if s == 6:
                 for i in range(n):
                     nl7[i] = K[s, i]
-            # back to the frame of t_n: K = exp(-c h L) N (the displacement rows of N are zero)
-            for k in range(N):
-                r = s * N + k
-                nv = K[s, N + k]
-                K[s, k] = Eb[r, 1] * nv
-                K[s, N + k] = Eb[r, 3] * nv
+            to_frame(K[s], Eb, s * N, N)
         # stage 7 sits at the 5th-order solution (FSAL): yphys is y_{n+1}
         for i in range(n):
             ynew[i] = yphys[i]
             if not math.isfinite(ynew[i]):
                 bad = True
-        r6 = 6 * N
         embedded_error(K, CE, h, ytmp)
-        for k in range(N):       # error of the transformed variables, mapped to y at t_{n+1}
-            a, v = ytmp[k], ytmp[N + k]
-            ytmp[k] = Ef[r6 + k, 0] * a + Ef[r6 + k, 1] * v
-            ytmp[N + k] = Ef[r6 + k, 2] * a + Ef[r6 + k, 3] * v
+        map_modal(ytmp, Ef, 6 * N, N)       # error of the transformed variables, mapped to t_{n+1}
         err = error_norm(ytmp, y, ynew, atol, rtol, bad or newton_bad)
         if err <= 1.0:
             t = t_end if last else t + h
@@ -161,7 +145,6 @@ def integrate_lawson(y, t, t_end, h, rtol, atol, p, m, race_guess, k1, aux1, rec
                 return failure_code(bad, newton_bad), t, h, flags[ROWS]
     _export_k1(K, k1)
     return DONE, t, h, flags[ROWS]
-
 
 
 @nb.njit(cache=True)
@@ -192,6 +175,39 @@ def stage_propagators(m, CC, h, Ef, Eb, n_stages):
             Eb[r, 1] = -Ef[r, 1] * inv_det
             Eb[r, 2] = -Ef[r, 2] * inv_det
             Eb[r, 3] = Ef[r, 0] * inv_det
+
+
+@nb.njit(cache=True)
+def to_physical(v, E, row0, N, out):
+    """``out`` = ``v`` with each modal pair ``k`` moved by ``exp(c h L)`` (row ``row0 + k`` of ``E``)."""
+    for i in range(2 * N, v.shape[0]):
+        out[i] = v[i]
+    for k in range(N):
+        r = row0 + k
+        a, w = v[k], v[N + k]
+        out[k] = E[r, 0] * a + E[r, 1] * w
+        out[N + k] = E[r, 2] * a + E[r, 3] * w
+
+
+@nb.njit(cache=True)
+def map_modal(vec, E, row0, N):
+    """Move the modal pairs of ``vec`` by ``E`` (rows ``row0 + k``), in place."""
+    for k in range(N):
+        r = row0 + k
+        a, w = vec[k], vec[N + k]
+        vec[k] = E[r, 0] * a + E[r, 1] * w
+        vec[N + k] = E[r, 2] * a + E[r, 3] * w
+
+
+@nb.njit(cache=True)
+def to_frame(slope, Eb, row0, N):
+    """A stage's remainder ``slope`` taken back to the frame of t_n, ``exp(-c h L) N``, in place
+    (the displacement rows of ``N`` are zero)."""
+    for k in range(N):
+        r = row0 + k
+        nv = slope[N + k]
+        slope[k] = Eb[r, 1] * nv
+        slope[N + k] = Eb[r, 3] * nv
 
 
 @nb.njit(cache=True)

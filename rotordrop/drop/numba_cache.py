@@ -3,8 +3,8 @@
 numba checks a cached function against its *own* source file only. The drop kernels are compiled
 from several files -- ``kernel.rhs`` inlines the contact, ball-set and thrust laws of
 ``contact.py``, ``bearing.py`` and ``thrust.py``; ``lawson.integrate_lawson`` and
-``imex.integrate_imex`` inline ``kernel.rhs_split`` and ``recording`` -- so an edit to one of them would leave a stale compiled kernel in use, with
-no error. ``ensure_fresh`` runs before any kernel is compiled: it hashes those sources and, when the
+``imex.integrate_imex`` inline ``kernel.rhs_split`` and ``recording`` -- so an edit to one of them
+would leave a stale compiled kernel in use, with no error. ``ensure_fresh`` runs before any kernel is compiled: it hashes those sources and, when the
 hash differs from the one stamped beside the cache, removes the cached machine code so that numba
 compiles again (once; later processes load the new cache).
 

@@ -18,8 +18,8 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
-from .kernel import amb_gap_reached
-from .layout import A_PEN, AUX_PER_BEARING, STOP_AMB, STOP_PENETRATION
+from .kernel import physical_stop
+from .layout import AUX_PER_BEARING
 
 N_FLAGS = 4
 ROWS, SINCE, PREV_RECORDED, RECORD_NEXT = 0, 1, 2, 3
@@ -85,12 +85,7 @@ def accept_step(t, y, aux_new, aux1, peak, last, p, phi_amb, record_every, rec_t
     stats[0] += 1
     event = contact_event(aux_new, aux1, peak)
     aux1[:] = aux_new
-    stop_pen = aux1[A_PEN] > p.max_penetration_m or aux1[AUX_PER_BEARING + A_PEN] > p.max_penetration_m
-    stop_amb = amb_gap_reached(y, phi_amb, p.amb_air_gap_m)
-    record_step(t, y, aux1, event, last or stop_pen or stop_amb, record_every, rec_t, rec_y, rec_aux,
+    stop = physical_stop(y, aux1, p, phi_amb)
+    record_step(t, y, aux1, event, last or stop != 0, record_every, rec_t, rec_y, rec_aux,
                 prev_t, prev_y, prev_aux, flags)
-    if stop_pen:
-        return STOP_PENETRATION
-    if stop_amb:
-        return STOP_AMB
-    return 0
+    return stop

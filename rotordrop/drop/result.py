@@ -11,6 +11,7 @@ from .peaks import IMPACT_WINDOW_S, impact_peak, refined_peak
 
 __all__ = ["DropResult", "SimulationError", "refined_peak", "IMPACT_WINDOW_S"]
 
+
 class SimulationError(RuntimeError):
     """The integration failed; ``t`` is where, ``reason`` what, ``partial`` the history so far."""
 

@@ -99,22 +99,20 @@ def integrate_history(case, model, progress=False, chunks=1) -> tuple:
     k1 = np.zeros(n)
     aux1 = np.zeros(N_AUX)
     args = (model.params, model.modal, race_guess)
-    split_run = case.integrator in ("lawson", "imex")      # the modes carried exactly
-    if split_run:
-        kernel.rhs_split(0.0, y, *args, k1, aux1, False)
-        h_max = lawson_step_limit(model, case.omega0_rad_s)
-        peak = np.zeros(2)
-        from .recording import new_recorder
-        recorder = new_recorder(0.0, y, aux1)
-    else:
+    if case.integrator == "dopri5":
         kernel.rhs(0.0, y, *args, k1, aux1)
         h_max = stable_step_limit(model, case.omega0_rad_s)
-    if case.integrator == "imex":
-        from . import imex
-        tableau = imex.ark436_tableau()
-    else:
-        from . import lawson
-        tableau = kernel.tableau()
+        step, tableau, extra = kernel.integrate, kernel.tableau(), ()
+    else:                                   # the modes carried exactly: k1 is the remainder
+        from . import imex, lawson
+        from .recording import new_recorder
+        kernel.rhs_split(0.0, y, *args, k1, aux1, False)
+        h_max = lawson_step_limit(model, case.omega0_rad_s)
+        extra = (case.record_every, np.zeros(2), new_recorder(0.0, y, aux1))   # record stride, peaks, recorder
+        if case.integrator == "imex":
+            step, tableau = imex.integrate_imex, imex.ark436_tableau()
+        else:
+            step, tableau = lawson.integrate_lawson, kernel.tableau()
     stats = np.zeros(4)
     ts, ys, auxs = [np.array([0.0])], [y[None, :].copy()], [aux1[None, :].copy()]
     rec_t = np.empty(BUFFER_ROWS)
@@ -134,18 +132,8 @@ def integrate_history(case, model, progress=False, chunks=1) -> tuple:
     try:
         for t_stop in edges:
             while t < t_stop:
-                if case.integrator == "imex":
-                    code, t_new, h, nrec = imex.integrate_imex(
-                        y, t, t_stop, h, case.rtol, model.atol, *args, k1, aux1, rec_t, rec_y, rec_aux, stats,
-                        H_MIN_S, h_max, *tableau, model.phi_amb, case.record_every, peak, recorder)
-                elif split_run:
-                    code, t_new, h, nrec = lawson.integrate_lawson(
-                        y, t, t_stop, h, case.rtol, model.atol, *args, k1, aux1, rec_t, rec_y, rec_aux, stats,
-                        H_MIN_S, h_max, *tableau, model.phi_amb, case.record_every, peak, recorder)
-                else:
-                    code, t_new, h, nrec = kernel.integrate(
-                        y, t, t_stop, h, case.rtol, model.atol, *args, k1, aux1, rec_t, rec_y, rec_aux, stats,
-                        H_MIN_S, h_max, *tableau, model.phi_amb)
+                code, t_new, h, nrec = step(y, t, t_stop, h, case.rtol, model.atol, *args, k1, aux1, rec_t, rec_y,
+                                            rec_aux, stats, H_MIN_S, h_max, *tableau, model.phi_amb, *extra)
                 ts.append(rec_t[:nrec].copy())
                 ys.append(rec_y[:nrec].copy())
                 auxs.append(rec_aux[:nrec].copy())

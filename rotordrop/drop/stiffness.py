@@ -80,7 +80,7 @@ def stick_band_rate(params, fn_N: float, v_slip_m_s: float) -> float:
     >>> stick_band_rate(p, 3000.0, 0.0) / stick_band_rate(p, 1000.0, 0.0)   # linear in F_n
     3.0
     """
-    return float(imex.stick_band_rate(params, float(fn_N), float(v_slip_m_s)))
+    return float(imex.race_spin_rate(params, float(fn_N), float(v_slip_m_s)))
 
 
 def step_limits(model, t: float, y: np.ndarray) -> dict:

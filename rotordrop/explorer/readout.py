@@ -23,7 +23,7 @@ AMB_WARN_FRACTION = 0.75
 def numbers(case, result) -> dict:
     """The scalar results shown on screen, by key (per-TDB ones as 2-tuples; None = never)."""
     from ..drop import classify, first_impact, rolling_time, speed_loss
-    from ..drop.result import refined_peak
+    from ..drop.peaks import refined_peak
     from ..life import drop_damage_from_result
     first = first_impact(result)
     cls = classify(result)
