@@ -14,6 +14,7 @@ import pytest
 
 from rotordrop.drop import DropCase, classify, simulate
 from rotordrop.drop.diagnostics import first_impact, rolling_time, speed_loss
+from rotordrop.drop.energy import budget_residual
 from rotordrop.drop.imex import ark436_tableau
 
 T = 0.3
@@ -179,13 +180,7 @@ def test_whirl_with_fewer_steps_same_labels_and_closing_energy(phase):
     assert imex.stats["steps"] < 0.5 * dopri.stats["steps"]
     # and the energy budget closes about as well (0.5-1.9x DOPRI5's residual in these runs), to a
     # small fraction of the work the friction dissipates
-    res = [float(np.max(np.abs(r.energy["total"] - r.energy["total"][0]))) for r in (imex, dopri)]
+    res = [budget_residual(r.energy) for r in (imex, dopri)]
     assert res[0] <= 2.5 * res[1]
     assert res[0] < 1e-3 * imex.energy["dissipated_friction"][-1]
 
-
-def test_imex_thins_its_record_like_lawson():
-    full = simulate(DropCase(t_end_s=0.05, integrator="imex"))
-    thin = simulate(DropCase(t_end_s=0.05, integrator="imex", record_every=20))
-    assert thin.t.size < 0.5 * full.t.size and thin.t[-1] == full.t[-1]
-    assert np.array_equal(thin.impact_peaks(), full.impact_peaks())

@@ -15,6 +15,7 @@ import pytest
 
 from rotordrop.drop import DropCase, classify, kernel, simulate
 from rotordrop.drop.diagnostics import first_impact
+from rotordrop.drop.energy import budget_residual
 from rotordrop.drop.model import build_model
 
 simulate_module = importlib.import_module("rotordrop.drop.simulate")
@@ -27,7 +28,7 @@ def _run(case, predictor, monkeypatch):
 
 
 def _residual(r):
-    return float(np.max(np.abs(r.energy["total"] - r.energy["total"][0])))
+    return budget_residual(r.energy)
 
 
 @pytest.fixture(scope="module")

@@ -13,6 +13,7 @@ import pytest
 
 from rotordrop.drop import DropCase, classify, simulate
 from rotordrop.drop.diagnostics import contact_events, first_impact, rolling_time, speed_loss
+from rotordrop.drop.energy import budget_residual
 from rotordrop.drop.lawson import propagator
 from rotordrop.drop.model import build_model
 from rotordrop.drop.simulate import lawson_step_limit, stable_step_limit
@@ -53,8 +54,7 @@ def test_lawson_converges_to_the_tight_reference_first_impact_rolling_and_speed_
 
 def test_lawson_energy_budget_closes_at_least_as_well_as_dopri5(runs):
     _, lawson, dopri = runs
-    res = {name: float(np.max(np.abs(r.energy["total"] - r.energy["total"][0]))) for name, r in
-           (("lawson", lawson), ("dopri5", dopri))}
+    res = {name: budget_residual(r.energy) for name, r in (("lawson", lawson), ("dopri5", dopri))}
     assert res["lawson"] <= 1.5 * res["dopri5"]
     assert res["lawson"] < 1e-3 * lawson.energy["spin_kinetic"][0] * 1e-3     # under a millionth of the spin energy
 
@@ -75,10 +75,11 @@ def test_a_borderline_phase_follows_the_tight_reference():
     assert classify(simulate(c.replace(integrator="lawson"))).label == tight.label
 
 
-def test_record_every_keeps_events_and_peaks():
-    full = simulate(DropCase(t_end_s=0.05, integrator="lawson"))
-    thin = simulate(DropCase(t_end_s=0.05, integrator="lawson", record_every=20))
-    assert thin.t.size < 0.4 * full.t.size and np.array_equal(thin.t[-1:], full.t[-1:])
+@pytest.mark.parametrize("integrator, kept", [("lawson", 0.4), ("imex", 0.5)])
+def test_record_every_keeps_events_and_peaks(integrator, kept):
+    full = simulate(DropCase(t_end_s=0.05, integrator=integrator))
+    thin = simulate(DropCase(t_end_s=0.05, integrator=integrator, record_every=20))
+    assert thin.t.size < kept * full.t.size and np.array_equal(thin.t[-1:], full.t[-1:])
     assert np.array_equal(thin.contact_force_N.max(axis=0), full.contact_force_N.max(axis=0))
     ev = [len(first_impact(r)) for r in (full, thin)]
     assert ev[0] == ev[1] and first_impact(thin)[0].start_s == first_impact(full)[0].start_s
