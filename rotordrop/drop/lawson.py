@@ -180,13 +180,8 @@ def stage_propagators(m, CC, h, Ef, Eb, n_stages):
 @nb.njit(cache=True)
 def to_physical(v, E, row0, N, out):
     """``out`` = ``v`` with each modal pair ``k`` moved by ``exp(c h L)`` (row ``row0 + k`` of ``E``)."""
-    for i in range(2 * N, v.shape[0]):
-        out[i] = v[i]
-    for k in range(N):
-        r = row0 + k
-        a, w = v[k], v[N + k]
-        out[k] = E[r, 0] * a + E[r, 1] * w
-        out[N + k] = E[r, 2] * a + E[r, 3] * w
+    out[:] = v
+    map_modal(out, E, row0, N)
 
 
 @nb.njit(cache=True)
