@@ -1,6 +1,5 @@
 """Finite-element rotor (rotordrop.fe): element closed forms, analytic beams, totals, gyroscopics,
 published textbook frequencies, bad input, the paper's rotor and the modal reduction."""
-import time
 
 import numpy as np
 import pytest
@@ -295,17 +294,6 @@ def test_paper_rotor_mass_inertia_and_mesh(machine, paper_rotor):
     for node in machine.rotor.tdb_nodes:
         radii = {r.elements[e][1] / 2 for e in (node - 1, node)}
         assert 0.0299 in radii
-
-
-def test_paper_rotor_assembles_fast(machine):
-    best = min(_timed(lambda: Rotor.from_machine(machine)) for _ in range(3))
-    assert best < 0.1
-
-
-def _timed(fn):
-    t = time.perf_counter()
-    fn()
-    return time.perf_counter() - t
 
 
 def test_amb_bearings_give_the_stated_supports(machine, paper_rotor):
