@@ -134,7 +134,8 @@ display(Markdown("| model | first peak TDB1 [N] | at [ms] | first peak TDB2 [N] 
 #   impact stores the same energy in whatever springs are in its path, so the compliant one
 #   decides how large the force gets.
 # * **The toy gets the first impact right to within the effects it leaves out.** With the ball set
-#   in series it lands close to the engine with unbalance and friction off; what remains is the
+#   in series it lands within 40 % of the engine with unbalance and friction off (asserted below);
+#   what remains is the
 #   rotor's flexibility (the journals are not on a rigid body, so part of the energy goes into
 #   bending) and the ball-by-ball bearing instead of a linear $K_b$.
 # * **Kilonewtons, not the paper's 18-121 kN.** Even the stiffest toy spring gives a few kN for a
@@ -176,9 +177,10 @@ print(f"t_c = {t_c * 1e3:.3f} ms, v_c = {v_c * 1e3:.1f} mm/s")
 assert abs(t_c - 4.515e-3) < 1e-5 and abs(v_c - 0.0443) < 1e-4
 
 # %% tags=["hide-cell"]
-# Solution 2. Energy: m_b v^2 / 2 = F^2 / (2k)  ->  F = v sqrt(k m_b). The prediction lies below the
-# toy's peak: gravity keeps pushing during the compression (m_b g x adds to the kinetic energy) and
-# the Eq. 5 contact adds a little compliance, which lowers it; the first effect wins here.
+# Solution 2. Energy: m_b v^2 / 2 = F^2 / (2k)  ->  F = v sqrt(k m_b). The prediction lies between
+# the toy's two journal peaks: gravity keeps pushing during the compression (m_b g x adds to the
+# kinetic energy), which raises a peak above it, while the Eq. 5 contact's compliance and the
+# journal's own mass share (not half the rotor) lower it; which wins differs between the journals.
 F_pred = v_c * np.sqrt(K_b * m / 2)
 print(f"linear-spring prediction {F_pred:.0f} N; toy series peaks {[round(p[0]) for p in peaks['toy: Eq. 5 + ball set in series']]} N")
 assert 0.5 < F_pred / max(p[0] for p in peaks["toy: Eq. 5 + ball set in series"]) < 1.2

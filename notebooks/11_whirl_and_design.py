@@ -266,8 +266,12 @@ print("worker time of the same 96 drops, IMEX / DOPRI5: "
 # from 1.3× (flexible rotor, $\mu_k$ = 0.05) to 7× (rigid rotor, $\mu_k$ = 0.5) and broadly grows
 # with the friction, that is with the whirl's contact forces and so with $\lambda$ (not steadily:
 # the flexible rotor's drops at $\mu_k$ = 0.4 end early at the AMB gap). The median whirl ratios of
-# the two integrators differ by up to 0.09 in the rigid rotor's cells, far inside the
-# classification's 0.05 margin on |ratio|. One drop checked against a tight run (rigid rotor,
+# the two integrators differ by up to 0.09 in the rigid rotor's cells; at ratios near −0.9 that
+# leaves the labels untouched (the classification's threshold is |ratio| ≥ 0.05). The DOPRI5 twin
+# run in this session does not repeat the map's rigid-rotor cells exactly either (8 against 7 of 8
+# whirling at $\mu_k$ = 0.1, median ratio −0.86 against −0.90 at 0.2): the maps were computed
+# before later engine changes of round-off size (the race predictor), and a chaotic whirl parts at
+# that size. One drop checked against a tight run (rigid rotor,
 # $\mu_k$ = 0.5, rtol $10^{-7}$: −0.922 × spin) has IMEX at its default at −0.931 and DOPRI5 at its
 # default at −0.951 (`docs/speed.md`); whether the maps' ratios are biased as a whole is not
 # established by one drop. (At $\mu_k$ = 0.4 the flexible rotor's medians differ more because 6 of 8
@@ -300,8 +304,8 @@ fig.savefig(figure_path("fig11_first_impact.png"), dpi=120)
 # The **first impact** does not depend on friction (it happens before the race spins up): ~1.6 kN on the
 # rigid support (flexible rotor; 3.2 kN for the rigid rotor), 0.9–1.7 kN on the stiffer rings and
 # 0.4–0.5 kN on Design_1/2, the ring adding a soft spring in series. The **run maximum** is where whirl shows: for the
-# flexible rotor on a free race it never reaches 18 kN in this ensemble (at most ~14 kN, rigid support,
-# $\mu_k$ ≥ 0.3). Forces of the paper's order come from whirl of the rigid rotor or on a seized race:
+# flexible rotor on a free race it never reaches 18 kN in this ensemble (at most 15.0 kN, rigid support,
+# $\mu_k$ = 0.4). Forces of the paper's order come from whirl of the rigid rotor or on a seized race:
 
 # %%
 hits18 = ws.reachable(cells, 18e3, grids=set(MAPS.values()))
@@ -403,15 +407,15 @@ assert np.median([c["miner_damage_median"] for c in cells if c["grid"] == FF]) <
 #   for the rigid rotor 24 of 24; no backward whirl at all up to $\mu_k$ = 0.2 (flexible) and 0.4
 #   (rigid); run-max force ≤ 2.4 kN.
 # * **Not recommended:** the paper's tolerance rings with the paper's damping (Design_3–5, Cs1, Cs2):
-#   they whirl in 25–88 % of drops from $\mu_k$ = 0.2 and those whirls end at the AMB gap; the two
+#   they whirl in 25–88 % of drops at $\mu_k$ = 0.2 (62–100 % at 0.3–0.4) and those whirls end at the AMB gap; the two
 #   softest rings (Design_1, 2) let the shaft reach the AMB gap in 75–100 % of drops (every drop of the
 #   flexible rotor). No support (rigid outer
 #   race) keeps the flexible rotor off the AMB gap over $\mu_k$ 0.1–0.3 but whirls there from $\mu_k$ = 0.2
-#   (0.12) and 0.3 (0.62) with up to ~14 kN; at $\mu_k$ 0.4–0.5 every drop whirls and 38–50 % of them reach
+#   (0.12) and 0.3 (0.62) with up to 13.7 kN (15.0 kN at $\mu_k$ = 0.4); at $\mu_k$ 0.4–0.5 every drop whirls and 38–50 % of them reach
 #   the AMB gap. The rigid rotor on it whirls at every friction, with 21–36 kN.
 #
 # Limits of this recommendation, which is no wider than the runs: one rotor, one speed (18000 rpm),
-# the 0.1 mm / 0.2 mm gaps, eight drop phases per cell (a probability of 0/8 means < 0.37 at 95 %),
+# the 0.1 mm / 0.2 mm gaps, eight drop phases per cell (a probability of 0/8 means < 0.32 at 95 %, Wilson),
 # 0.5 s drops, damping ratios 0.05 and 0.2 tried on one ring stiffness only, and a seized race in
 # which `design4_z20` still whirls at $\mu_k$ = 0.3 in 6 of 8 drops (a seized race needs its own remedy:
 # a race that spins up). The damped ring's damping is an assumption about hardware the paper does not
