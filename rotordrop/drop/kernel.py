@@ -373,6 +373,7 @@ def rhs_split(t, y, p, m, race_guess, out, aux, with_linear):
     """
     phi, unb_x, unb_y = m.phi, m.unbalance_x, m.unbalance_y
     N = m.stiffness.shape[0]
+    h = N // 2
     off = state_offsets(N)
     iv = off.v
     iphi = off.phi
@@ -398,10 +399,11 @@ def rhs_split(t, y, p, m, race_guess, out, aux, with_linear):
         sy = 0.0
         svx = 0.0
         svy = 0.0
-        for k in range(N):
+        for k in range(h):                 # x-plane modes move x, y-plane modes y (``ModalArrays``)
             sx += phi[2 * b, k] * y[k]
-            sy += phi[2 * b + 1, k] * y[k]
             svx += phi[2 * b, k] * y[iv + k]
+        for k in range(h, N):
+            sy += phi[2 * b + 1, k] * y[k]
             svy += phi[2 * b + 1, k] * y[iv + k]
         o = iout + 4 * b
         if rigid:
@@ -484,12 +486,17 @@ def rhs_split(t, y, p, m, race_guess, out, aux, with_linear):
     wunb = 0.0
     for k in range(N):
         out[k] = y[iv + k] if with_linear else 0.0
-        wunb += (cu * unb_x[k] + su * unb_y[k]) * y[iv + k]
+        x_plane = k < h
+        # the terms of the other plane are exact zeros (``ModalArrays``): left out, same sums
+        wunb += (cu * unb_x[k] if x_plane else su * unb_y[k]) * y[iv + k]
         gv = 0.0
-        for j in range(N):
+        j0 = h if x_plane else 0          # G couples the planes only
+        for j in range(j0, j0 + h):
             gv += m.G[k, j] * y[iv + j]
-        f = (m.gravity[k] + cu * unb_x[k] + su * unb_y[k]
-             + phi[0, k] * fsx0 + phi[1, k] * fsy0 + phi[2, k] * fsx1 + phi[3, k] * fsy1)
+        if x_plane:
+            f = cu * unb_x[k] + phi[0, k] * fsx0 + phi[2, k] * fsx1
+        else:
+            f = m.gravity[k] + su * unb_y[k] + phi[1, k] * fsy0 + phi[3, k] * fsy1
         if with_linear:
             out[iv + k] = f - m.damping[k] * y[iv + k] - w * gv - m.stiffness[k] * y[k]
         else:
