@@ -111,3 +111,17 @@ def test_thinned_record_is_the_same_across_full_buffers(integrator, monkeypatch)
         monkeypatch.setattr(sim, "BUFFER_ROWS", rows)
         small = simulate(case)
         assert np.array_equal(small.t, ref.t) and np.array_equal(small.contact_force_N, ref.contact_force_N)
+
+
+@pytest.mark.parametrize("options", [{}, {"residual_flexibility": True}, {"n_modes": 3}])
+def test_modal_basis_is_split_by_plane_as_the_kernel_assumes(options):
+    """The right-hand side sums each plane's modes alone; a basis mixing the planes is refused."""
+    from rotordrop.drop.model import _check_planes
+    m = build_model(DropCase(t_end_s=0.01, **options)).modal
+    h = m.G.shape[0] // 2
+    _check_planes(m.phi, m.G, m.unbalance_x, m.unbalance_y)
+    assert np.abs(m.phi[0::2, :h]).max() > 0 and np.abs(m.G[:h, h:]).max() > 0   # the halves that are used
+    mixed = m.phi.copy()
+    mixed[0, h] = 1e-3                                   # an x displacement from a y-plane mode
+    with pytest.raises(ValueError, match="phi x rows, y-plane modes"):
+        _check_planes(mixed, m.G, m.unbalance_x, m.unbalance_y)

@@ -105,11 +105,25 @@ def build_model(case) -> DropModel:
         race_mass_kg=br.inner_race_mass_kg,
     )
     params = _kernel_types(params)
+    _check_planes(phi, G, unbalance_x, unbalance_y)
     modal = ModalArrays(phi=np.ascontiguousarray(phi), stiffness=stiffness, damping=damping, G=G,
                         gravity=gravity, unbalance_x=unbalance_x, unbalance_y=unbalance_y)
     y0, atol = initial_state(case, N, params, rotor)
     return DropModel(params=params, modal=modal, phi_amb=np.ascontiguousarray(phi_amb), atol=atol, y0=y0,
                      basis=basis, rotor=rotor, support=sup)
+
+
+def _check_planes(phi, G, unbalance_x, unbalance_y) -> None:
+    """The kernel sums each plane's modes alone (``kernel.rhs_split``): the first half of the modes
+    must move x only, the second half y only, and ``G`` couple the two halves only."""
+    h = G.shape[0] // 2
+    zeros = {"phi x rows, y-plane modes": phi[0::2, h:], "phi y rows, x-plane modes": phi[1::2, :h],
+             "G x-x block": G[:h, :h], "G y-y block": G[h:, h:], "unbalance_x, y-plane modes": unbalance_x[h:],
+             "unbalance_y, x-plane modes": unbalance_y[:h]}
+    for name, block in zeros.items():
+        if np.any(block != 0.0):
+            raise ValueError(f"modal basis is not split by plane: {name} has non-zero entries "
+                             f"(max {np.abs(block).max():.3g}); the kernel needs x-plane modes first, then y")
 
 
 def _kernel_types(p: KernelParams) -> KernelParams:
