@@ -11,10 +11,10 @@ a SHA-256 over
   (``rotordrop/drop``, ``rotordrop/fe``, contact, bearing, support, thrust, params), so a changed
   model recomputes instead of serving an old answer.
 
-Every drop here runs with single-threaded BLAS (``single_thread_blas``): the modal reduction's
-eigen-solvers sum in an order that depends on the BLAS thread count, which moves a 1 s drop's
-peak force by ~1e-4 relative. Pinned, a case gives the same bits in this process, in a local
-pool or on a dask worker (dask's nanny starts workers with one BLAS thread as well).
+Every drop runs with single-threaded BLAS (``simulate`` pins it: ``blas.single_thread_blas``): the
+modal reduction's eigen-solvers sum in an order that depends on the BLAS thread count, which moves
+a 1 s drop's peak force by ~1e-4 relative. Pinned, a case gives the same bits in this process, in
+a local pool or on a dask worker (dask's nanny starts workers with one BLAS thread as well).
 
 A store directory holds ``<key>.npz`` (``DropResult.save``) and ``<key>.json`` (a row of case
 fields, peaks, status and the result file's size and SHA-256). Both are written to a temporary
@@ -34,8 +34,6 @@ False
 """
 from __future__ import annotations
 
-import contextlib
-import ctypes
 import dataclasses
 import functools
 import hashlib
@@ -50,6 +48,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .blas import single_thread_blas
+
 __all__ = ["case_key", "engine_fingerprint", "cache_dir", "cached_simulate", "simulate_pinned",
            "single_thread_blas", "result_row", "verify_result", "load_verified", "StoreError",
            "write_row", "read_row", "write_result", "result_path", "row_path", "load_result", "prune"]
@@ -57,7 +57,7 @@ __all__ = ["case_key", "engine_fingerprint", "cache_dir", "cached_simulate", "si
 _PKG = Path(__file__).resolve().parent
 ROOT = _PKG.parent
 #: modules whose source decides the numbers a drop produces
-_ENGINE = ("drop/*.py", "fe/*.py", "contact.py", "bearing.py", "support.py", "thrust.py", "params.py")
+_ENGINE = ("drop/*.py", "fe/*.py", "contact.py", "bearing.py", "support.py", "thrust.py", "params.py", "blas.py")
 
 
 @functools.lru_cache(maxsize=1)
@@ -278,53 +278,12 @@ def load_result(store, key):
     return DropResult.load(result_path(store, key))
 
 
-# (set, get) thread-count functions of the OpenBLAS builds numpy, scipy or a system may load
-_BLAS_API = (("scipy_openblas_set_num_threads64_", "scipy_openblas_get_num_threads64_"),
-             ("scipy_openblas_set_num_threads", "scipy_openblas_get_num_threads"),
-             ("openblas_set_num_threads", "openblas_get_num_threads"))
-
-
-def _loaded_openblas() -> list:
-    import numpy.linalg  # noqa: F401  (load both BLAS libraries before looking for them)
-    import scipy.linalg  # noqa: F401
-    try:
-        with open("/proc/self/maps") as fh:
-            paths = sorted({ln.split()[-1] for ln in fh if "openblas" in ln.lower() and ln.split()[-1].startswith("/")})
-    except OSError:                              # not Linux: leave the thread count alone
-        return []
-    out = []
-    for path in paths:
-        try:
-            lib = ctypes.CDLL(path)              # the already loaded library, not a second copy
-        except OSError:
-            continue
-        for set_name, get_name in _BLAS_API:
-            if hasattr(lib, set_name) and hasattr(lib, get_name):
-                out.append((getattr(lib, set_name), getattr(lib, get_name)))
-                break
-    return out
-
-
-@contextlib.contextmanager
-def single_thread_blas():
-    """Run the block with every loaded OpenBLAS on one thread, then restore the thread counts."""
-    libs = _loaded_openblas()
-    old = [get() for _, get in libs]
-    for set_, _ in libs:
-        set_(1)
-    try:
-        yield len(libs)
-    finally:
-        for (set_, _), n in zip(libs, old):
-            set_(n)
-
-
 def simulate_pinned(case, **options):
-    """``rotordrop.drop.simulate(case, **options)`` with single-threaded BLAS: the same bits wherever
-    it runs. The ``drop`` command, ``cached_simulate`` and the sweep workers all come through here."""
+    """``rotordrop.drop.simulate(case, **options)``, which runs with single-threaded BLAS itself
+    (``blas.single_thread_blas``): the same bits wherever it runs. Kept for the ``drop`` command,
+    ``cached_simulate`` and the sweep workers, which come through here."""
     from . import drop
-    with single_thread_blas():
-        return drop.simulate(case, **options)
+    return drop.simulate(case, **options)
 
 
 def cached_simulate(case, cache=None):

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import bearing, fe, support, thrust
+from ..blas import single_thread_blas
 from ..params import GRAVITY_M_S2  # re-exported: the tests import it from here
 from .layout import KernelParams, ModalArrays, n_states, offsets
 
@@ -48,6 +49,13 @@ def _translation_field(rotor, direction: str) -> np.ndarray:
 
 
 def build_model(case) -> DropModel:
+    """The kernel's arrays for ``case``, computed with single-threaded BLAS (``blas.single_thread_blas``):
+    the same bits whoever builds it, with whatever core count."""
+    with single_thread_blas():
+        return _build_model(case)
+
+
+def _build_model(case) -> DropModel:
     m = case.machine
     rotor = fe.Rotor.from_machine(m)
     residual = m.rotor.tdb_nodes if case.residual_flexibility else ()

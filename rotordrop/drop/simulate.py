@@ -79,10 +79,12 @@ def simulate(case: DropCase | None = None, progress: bool = False, chunks: int =
         single piece keeps a run independent of ``t_end_s`` up to its last step; the progress
         bar follows the buffer flushes.
     """
+    from ..blas import single_thread_blas
     case = DropCase() if case is None else case
-    model = build_model(case)
-    *history, stop = integrate_history(case, model, progress, chunks)
-    return _assemble(case, model, *history, stopped=stop)
+    with single_thread_blas():           # the same bits on any core count, and no BLAS thread spinning beside the kernel
+        model = build_model(case)
+        *history, stop = integrate_history(case, model, progress, chunks)
+        return _assemble(case, model, *history, stopped=stop)
 
 
 def integrate_history(case, model, progress=False, chunks=1) -> tuple:
