@@ -52,7 +52,7 @@ from .validation import check_real
 
 __all__ = ["curvature_sum", "curvature_difference", "delta_star", "delta_star_hamrock_brewe", "ellipticity", "raceway_stiffness",
            "combined_stiffness", "ball_set_stiffness_constant", "raceway_constants", "cage_speed",
-           "ball_set_force", "ball_set_force_stiffness", "ball_loads", "ball_deflections", "static_deflection",
+           "ball_set_force", "ball_set_force_stiffness", "ball_set_state", "ball_loads", "ball_deflections", "static_deflection",
            "linearised_radial_stiffness", "load_for_stiffness", "max_contact_pressure", "static_limit_ball_load",
            "SYMMETRIC_CAGE_ANGLE"]
 
@@ -330,12 +330,27 @@ def ball_set_force_stiffness(dx, dy, cage_angle, n_balls, k_rb, clearance):
     >>> abs(-(f2[1] - f1[1]) / (2 * h) / r[4] - 1) < 1e-5
     True
     """
+    return ball_set_state(dx, dy, cage_angle, n_balls, k_rb, clearance)[:6]
+
+
+def ball_set_state(dx, dy, cage_angle, n_balls, k_rb, clearance):
+    """``ball_set_force_stiffness`` and the gradient of the largest ball load in ``d``:
+    ``(fx, fy, kxx, kxy, kyy, qmax, dqmax_dx, dqmax_dy)`` (the kernel carries ``qmax`` to its
+    Newton solution with it).
+
+    >>> q = [ball_set_state(0.0, y, -1.2, 27, 7.6e9, 1e-5)[5] for y in (-8e-6 - 1e-12, -8e-6 + 1e-12)]
+    >>> g = ball_set_state(0.0, -8e-6, -1.2, 27, 7.6e9, 1e-5)[7]
+    >>> abs((q[1] - q[0]) / 2e-12 / g - 1) < 1e-5
+    True
+    """
     fx = 0.0
     fy = 0.0
     kxx = 0.0
     kxy = 0.0
     kyy = 0.0
     qmax = 0.0
+    gqx = 0.0
+    gqy = 0.0
     half = 0.5 * clearance
     # ball directions by rotating the first one ball pitch at a time: two trig calls, not 2 Z
     step = 2.0 * math.pi / n_balls
@@ -358,7 +373,9 @@ def ball_set_force_stiffness(dx, dy, cage_angle, n_balls, k_rb, clearance):
             kyy += kq * s * s
             if q > qmax:
                 qmax = q
-    return fx, fy, kxx, kxy, kyy, qmax
+                gqx = kq * c
+                gqy = kq * s
+    return fx, fy, kxx, kxy, kyy, qmax, gqx, gqy
 
 
 # --------------------------------------------------------------------------- static load (conveniences)

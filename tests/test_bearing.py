@@ -213,7 +213,8 @@ def test_static_deflection_rejects_bad_load(brg):
 def test_bearing_kernels_compile_with_numba_and_agree():
     numba = pytest.importorskip("numba")
     args = (1e-7, -1e-6, 0.3, 27, K_RB, 1e-6)
-    py = b.ball_set_force_stiffness          # the one the kernel compiles; ball_set_force is its force part
+    py = b.ball_set_state          # the one the kernel compiles; ball_set_force(_stiffness) are its parts
     assert numba.njit(py)(*args) == pytest.approx(py(*args), rel=1e-13)
-    fx, fy, _, _, _, qmax = py(*args)
+    fx, fy, kxx, kxy, kyy, qmax, _, _ = py(*args)
+    assert b.ball_set_force_stiffness(*args) == (fx, fy, kxx, kxy, kyy, qmax)
     assert b.ball_set_force(*args) == (fx, fy, qmax)

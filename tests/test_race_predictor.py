@@ -61,8 +61,15 @@ def test_the_forces_carried_to_the_solution_match_an_evaluation_there(params):
         fast = kernel.race_equilibrium(*args, *start, False)
         exact = kernel.race_equilibrium(*args, *start, True)
         assert fast[9] > 0 and fast[:2] == exact[:2]
-        assert np.allclose(fast[2:7] + fast[8:9], exact[2:7] + exact[8:9], rtol=1e-9, atol=1e-12)
-        assert fast[7] == pytest.approx(exact[7], rel=1e-5)     # largest ball load: the last iterate's
+        # Newton stops where its own estimate of the offset error is below NEWTON_ERROR_TOL_M, so the
+        # force carried from the last iterate is off by at most that offset times the contact stiffness
+        stiffness = max(abs(a) for a in exact[10][9:13])
+        bound = kernel.NEWTON_ERROR_TOL_M * stiffness
+        assert 0 < bound < 1e-6 * exact[4]                        # under a part in 1e6 of the normal force
+        assert np.allclose(fast[2:5], exact[2:5], rtol=0, atol=bound)
+        assert fast[5] == pytest.approx(exact[5], abs=bound / exact[4])          # mu
+        assert np.allclose(fast[6:7] + fast[8:9], exact[6:7] + exact[8:9], rtol=1e-9, atol=1e-12)  # slip, penetration
+        assert fast[7] == pytest.approx(exact[7], rel=1e-7)     # largest ball load: carried by its gradient
 
 
 def test_reference_drop_is_unchanged_and_cheaper(monkeypatch):

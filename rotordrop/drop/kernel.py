@@ -43,8 +43,9 @@ normal_force = _jit(contact.normal_force)
 normal_force_derivative = _jit(contact.normal_force_derivative)
 friction_coefficient = _jit(contact.friction_coefficient)
 friction_coefficient_slope = _jit(contact.friction_coefficient_slope)
+friction_law = _jit(contact.friction_law)
 slip_velocity = _jit(contact.slip_velocity)
-ball_set_force_stiffness = _jit(bearing.ball_set_force_stiffness)
+ball_set_state = _jit(bearing.ball_set_state)
 axial_contact_force = _jit(thrust.axial_contact_force)
 state_offsets = _jit(layout.state_offsets)
 
@@ -55,18 +56,24 @@ NEWTON_LAW_MAX_ITER = 12
 # Newton stops once its step is below this: the error left is ~ step^2 / (2 penetration), under
 # 1e-12 of the force even at a 10 nm penetration, far below the integrator's tolerance
 NEWTON_STEP_TOL_M = 1e-11
+# ... or once two full steps converge quadratically (``converged_quadratically``) with an estimated
+# error below this: a 1e-5 N force error at ~1e8 N/m, far below the integrator's tolerance
+NEWTON_ERROR_TOL_M = 1e-13
+# the shrink factor per step below which Newton is taken to converge quadratically
+NEWTON_CONTRACTION = 0.1
 # the mu bracket stops at this residual of mu - mu(v): a friction-force error of 1e-10 fn
 MU_BRACKET_TOL = 1e-10
 MU_BRACKET_MAX_ITER = 200
-_NO_STATE = (0.0,) * 16          # contact_state's shape, for an open contact
+_NO_STATE = (0.0,) * 18          # contact_state's shape, for an open contact
 
 
 def contact_state(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, mu_fixed):
     """Forces at race offset ``d``: residual, contact force, Jacobian blocks.
 
-    Returns ``(rx, ry, fx, fy, fn, mu, v_slip, qmax, pen, a11, a12, a21, a22, kxx, kxy, kyy)``:
-    the residual ``F_contact + F_balls`` on the race, the force ``(fx, fy)`` of the shaft on the
-    race, ``A = dF_contact/dc`` (c = u - d) and the ball-set stiffness ``K``, which includes the
+    Returns ``(rx, ry, fx, fy, fn, mu, v_slip, qmax, pen, a11, a12, a21, a22, kxx, kxy, kyy, gqx,
+    gqy)``: the residual ``F_contact + F_balls`` on the race, the force ``(fx, fy)`` of the shaft on the
+    race, ``A = dF_contact/dc`` (c = u - d), the gradient ``gq`` of the largest ball load in ``d``
+    and the ball-set stiffness ``K``, which includes the
     small centring stiffness ``k0`` of the race in its clearance (``p.race_centering_stiffness_N_m``): where no ball is
     loaded the massless race would otherwise be undetermined.
 
@@ -85,10 +92,14 @@ def contact_state(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, mu_fixed):
     dfn = normal_force_derivative(pen, p.E_Pa, p.contact_length_m, gap)
     vs = slip_velocity(nx, ny, vx, vy, w_s, w_i, rs, ri)
     law = math.isnan(mu_fixed)
-    mu = friction_coefficient(vs, p.mu_kinetic, p.mu_static, p.slip_velocity_reg_m_s) if law else mu_fixed
+    if law:
+        mu, mu_slope = friction_law(vs, p.mu_kinetic, p.mu_static, p.slip_velocity_reg_m_s)
+    else:
+        mu, mu_slope = mu_fixed, 0.0
     fx = fn * (nx - mu * ny)
     fy = fn * (ny + mu * nx)
-    bx, by, kxx, kxy, kyy, qmax = ball_set_force_stiffness(dx, dy, cage, p.n_balls, p.ball_constant_k_rb, p.radial_clearance_m)
+    bx, by, kxx, kxy, kyy, qmax, gqx, gqy = ball_set_state(dx, dy, cage, p.n_balls, p.ball_constant_k_rb,
+                                                          p.radial_clearance_m)
     k0 = p.race_centering_stiffness_N_m
     bx -= k0 * dx
     by -= k0 * dy
@@ -105,14 +116,14 @@ def contact_state(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, mu_fixed):
     a22 = b22 + mu * b12
     if law:
         # + fn t (dmu/dv) (dv/dc): v = r . n + const with r = (vy, -vx), dn/dc = (I - n n^T) / rc
-        slope = fn * friction_coefficient_slope(vs, p.mu_kinetic, p.mu_static, p.slip_velocity_reg_m_s) / rc
+        slope = fn * mu_slope / rc
         rt = vy * nx - vx * ny
         gx, gy = slope * (vy - rt * nx), slope * (-vx - rt * ny)
         a11 -= ny * gx
         a12 -= ny * gy
         a21 += nx * gx
         a22 += nx * gy
-    return (fx + bx, fy + by, fx, fy, fn, mu, vs, qmax, pen, a11, a12, a21, a22, kxx, kxy, kyy)
+    return (fx + bx, fy + by, fx, fy, fn, mu, vs, qmax, pen, a11, a12, a21, a22, kxx, kxy, kyy, gqx, gqy)
 
 
 contact_state = _jit(contact_state)
@@ -130,6 +141,7 @@ def newton_offset(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, mu_fixed, max_iter)
     """
     gap = p.race_bore_radius_m - p.shaft_radius_m
     st = contact_state(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, mu_fixed)
+    last_full = 0.0                    # the last step, if it was a full (not shortened) Newton step
     for it in range(max_iter):
         rx, ry = st[0], st[1]
         j11, j12, j21, j22 = st[9] + st[13], st[10] + st[14], st[11] + st[14], st[12] + st[15]
@@ -138,14 +150,16 @@ def newton_offset(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, mu_fixed, max_iter)
             break
         sx = (j22 * rx - j12 * ry) / det
         sy = (-j21 * rx + j11 * ry) / det
+        full = True
         for _ in range(60):
             ex, ey = px - dx - sx, py - dy - sy
             if math.sqrt(ex * ex + ey * ey) > gap:
                 break
             sx *= 0.5
             sy *= 0.5
+            full = False
         step = math.sqrt(sx * sx + sy * sy)
-        if step < NEWTON_STEP_TOL_M:
+        if step < NEWTON_STEP_TOL_M or (full and newton_converged(step, last_full, st[8])):
             return dx + sx, dy + sy, it + 1, st, sx, sy
         r0 = math.sqrt(rx * rx + ry * ry)
         trial = st
@@ -156,6 +170,8 @@ def newton_offset(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, mu_fixed, max_iter)
             sx *= 0.5
             sy *= 0.5
             step *= 0.5
+            full = False
+        last_full = step if full else 0.0
         dx += sx
         dy += sy
         st = trial
@@ -165,14 +181,32 @@ def newton_offset(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, mu_fixed, max_iter)
 newton_offset = _jit(newton_offset)
 
 
+@nb.njit(cache=True)
+def newton_converged(step, last_step, penetration):
+    """Whether Newton may stop after the full step ``step`` (before evaluating its end point): the
+    error left after it, ``M step^2``, is estimated below ``NEWTON_ERROR_TOL_M``.
+
+    ``M`` (half the residual's curvature over its slope) is taken from the two last full steps
+    where there are two that shrank as quadratic convergence does (``M = step / last_step^2``),
+    else from the contact law: ``F ~ delta^1.5`` gives ``M = 1 / (4 delta)`` at the penetration
+    ``delta``; ``1 / (2 delta)`` is used. The ball loads, also ``~ delta_j^1.5``, are carried by
+    deflections larger than the contact's penetration. This saves the evaluation that would only
+    confirm a step below ``NEWTON_STEP_TOL_M``.
+    """
+    if last_step > 0.0 and step < NEWTON_CONTRACTION * last_step:
+        return step * step * step < NEWTON_ERROR_TOL_M * last_step * last_step
+    return penetration > 0.0 and step * step < 2.0 * NEWTON_ERROR_TOL_M * penetration
+
+
 def converged_state(px, py, vx, vy, w_s, w_i, p, st, dx, dy, sx, sy):
     """Forces at the Newton solution ``d`` from the state ``st`` at ``d - s`` (``newton_offset``).
 
-    The last step ``s`` is below ``NEWTON_STEP_TOL_M`` (1e-11 m), so the contact force is carried
-    to the solution by its Jacobian, ``f(c - s) = f(c) - A s`` (c = u - d), instead of evaluating
-    the contact and the 27-ball set once more: the error is ~ |f''| s^2 < 1e-7 N, a 1e-10 part of
-    a kN contact force. Normal force, friction coefficient and slip speed follow from that force
-    and the exact normal at ``d``; the largest ball load (a recorded output only) is ``st``'s.
+    Newton stopped where the error left after ``s`` is estimated below ``NEWTON_ERROR_TOL_M``
+    (``newton_converged``), so the contact force is carried to the solution by its Jacobian,
+    ``f(c - s) = f(c) - A s`` (c = u - d), instead of evaluating the contact and the 27-ball set
+    once more: the error is ~ |f''| s^2 / 2 ~ NEWTON_ERROR_TOL_M x the contact stiffness, ~1e-5 N,
+    a part in 1e7 of a 100 N contact force. Normal force, friction coefficient and slip speed follow
+    from that force and the exact normal at ``d``; the largest ball load by its gradient ``gq``.
     Returns ``(fx, fy, fn, mu, v_slip, qmax, penetration)``.
     """
     fx = st[2] - (st[9] * sx + st[10] * sy)
@@ -183,7 +217,8 @@ def converged_state(px, py, vx, vy, w_s, w_i, p, st, dx, dy, sx, sy):
     fn = fx * nx + fy * ny                 # f = fn (n + mu t), t = (-ny, nx)
     mu = 0.0 if fn == 0.0 else (-ny * fx + nx * fy) / fn
     vs = slip_velocity(nx, ny, vx, vy, w_s, w_i, p.shaft_radius_m, p.race_bore_radius_m)
-    return fx, fy, fn, mu, vs, st[7], rc - (p.race_bore_radius_m - p.shaft_radius_m)
+    qmax = st[7] + st[16] * sx + st[17] * sy   # the largest ball load, carried by its gradient
+    return fx, fy, fn, mu, vs, qmax, rc - (p.race_bore_radius_m - p.shaft_radius_m)
 
 
 converged_state = _jit(converged_state)
@@ -371,7 +406,9 @@ def rhs_split(t, y, p, m, race_guess, out, aux, with_linear):
     (contact, gravity, unbalance, gyroscopic ``-omega G a_dot``) in the modal velocity rows, and
     every other row unchanged.
     """
+    # the arrays taken out of ``m`` once: an attribute read inside a loop costs a reference count each time
     phi, unb_x, unb_y = m.phi, m.unbalance_x, m.unbalance_y
+    G, stiff, damp, grav = m.G, m.stiffness, m.damping, m.gravity
     N = m.stiffness.shape[0]
     h = N // 2
     off = state_offsets(N)
@@ -492,16 +529,16 @@ def rhs_split(t, y, p, m, race_guess, out, aux, with_linear):
         gv = 0.0
         j0 = h if x_plane else 0          # G couples the planes only
         for j in range(j0, j0 + h):
-            gv += m.G[k, j] * y[iv + j]
+            gv += G[k, j] * y[iv + j]
         if x_plane:
             f = cu * unb_x[k] + phi[0, k] * fsx0 + phi[2, k] * fsx1
         else:
-            f = m.gravity[k] + su * unb_y[k] + phi[1, k] * fsy0 + phi[3, k] * fsy1
+            f = grav[k] + su * unb_y[k] + phi[1, k] * fsy0 + phi[3, k] * fsy1
         if with_linear:
-            out[iv + k] = f - m.damping[k] * y[iv + k] - w * gv - m.stiffness[k] * y[k]
+            out[iv + k] = f - damp[k] * y[iv + k] - w * gv - stiff[k] * y[k]
         else:
             out[iv + k] = f - w * gv
-        wdiss += m.damping[k] * y[iv + k] * y[iv + k]
+        wdiss += damp[k] * y[iv + k] * y[iv + k]
     out[iphi] = w
     out[iw] = wdot
     # axial rigid-body DOF (Eqs. 23, 32-34): thrust at the current speed against the bearing face
