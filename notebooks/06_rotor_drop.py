@@ -33,7 +33,7 @@ from rotordrop import load_paper_results, plots
 from rotordrop.book import save_figure
 from rotordrop.drop import DropCase, classify, simulate, simulate_each, simulate_timed
 from rotordrop.drop.diagnostics import (first_impact, first_impact_peaks, impact_peak_error, per_tdb,
-                                        rolling_time, speed_loss, whirl_history)
+                                        rocking_load, rolling_time, speed_loss, whirl_history)
 from rotordrop.drop.energy import budget_residual, budget_terms, spin_exchange
 from rotordrop.drop.estimates import (fall_energy, force_requirement, impact_force_estimate, method_scales,
                                       series_spring, touchdown_time, unbalance_force)
@@ -199,9 +199,10 @@ late = t > 0.5
 assert all(tr < 0.35 for tr in t_rolls)
 assert np.all(np.abs(ref.slip_velocity_m_s[late]) < ref.meta["case"]["slip_velocity_reg_m_s"])
 assert np.allclose(ref.race_speed_rad_s[-1] * R_i, ref.rotor_speed_rad_s[-1] * R_s, rtol=1e-3)  # rolling
-# the mean contact force while rolling is the beam-statics share of the weight, plus the centripetal
-# load of the rocking (a pendulum of amplitude theta_0 adds ~theta_0^2/4: 3-4 % at the ~20 deg of section 5)
-assert np.all(Fc[late].mean(axis=0) > W_b) and np.allclose(Fc[late].mean(axis=0), W_b, rtol=0.05)
+# the mean contact force while rolling is the beam-statics share of the weight plus the centripetal
+# load of the rocking (section 5): a pendulum adds <theta^2>/2 of it, whatever swing the bounces left
+rock = rocking_load(ref, W_b, settled_after_s=0.5)
+assert np.all(rock["load_excess"] > 0) and np.allclose(rock["load_excess"], rock["pendulum_excess"], rtol=0.2)
 
 # %% [markdown]
 # The races roll from about a quarter of a second on (0.24 s at TDB1, 0.28 s at TDB2). The rotor
@@ -555,18 +556,22 @@ display(Markdown(tables.whirl_history_table(wh)))
 # clearance. Once the races roll with the shaft, the friction that could drive a backward whirl
 # is gone. The journals then rock about ψ = −90° like a ball in a bowl: a pendulum of length
 # $c$. Nothing damps that motion (Eq. 5 has no damping and rolling has no resistance), so it
-# keeps the energy the bounces leave behind. With $\mu$ = 0.1–0.15 and a rigid housing this drop
-# never gets near the whirl regime.
+# keeps the energy the bounces leave behind. How much that is, is a detail of the chaotic
+# bouncing: eight runs of this drop (rtol nudged by ±1e-3, another drop phase, and the engine
+# before and after a change of its Newton stopping rule) swing by 11–27° rms. What holds in every
+# one of them is the pendulum's load: the mean contact force exceeds the static share by
+# $\langle\theta^2\rangle/2$ (`rocking_load`, asserted in §2). With $\mu$ = 0.1–0.15 and a rigid
+# housing this drop never gets near the whirl regime.
 
 # %%
-turns, h_norm, frac, psi_late = wh["turns"], wh["h_norm"], wh["contact_fraction"], wh["psi_settled_deg"]
+turns, h_norm, frac = wh["turns"], wh["h_norm"], wh["contact_fraction"]
 f_rock, f_pend = wh["rocking_hz"], wh["pendulum_hz"]
 assert np.all(np.abs(turns) < 0.25)                     # no whirl: a fraction of a turn in 1 s
 assert np.all(np.abs(h_norm) < 0.01)                    # << 1 (synchronous forward whirl)
 assert np.all(frac[:, :5].mean(axis=1) < 0.6)           # bouncing at first
-assert np.all(np.mean(Fc[late] > 0, axis=0) > 0.98)     # (almost) permanent contact once rolling
-assert np.all(np.abs(psi_late + 90).max(axis=0) < 45)   # at the bottom of the race (31-36 deg: trajectory detail) ...
-assert np.all(np.abs(psi_late + 90).mean(axis=0) < 15)  # ... rocking about it
+assert np.all(np.mean(Fc[late] > 0, axis=0) > 0.95)     # (almost) permanent contact once rolling (97.6-100 % in 4 runs)
+assert np.all(np.abs(rock["theta_centre_deg"]) < 1)     # rocking about the bottom of the race ...
+assert np.all(rock["theta_max_deg"] < 60)               # ... never climbing its side (the swing: trajectory detail)
 assert abs(f_rock / f_pend - 1) < 0.05                  # rocking like a pendulum of length c
 
 # %% [markdown]

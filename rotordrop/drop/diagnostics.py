@@ -44,7 +44,7 @@ __all__ = ["LABELS", "WHIRL_RATIO_MIN", "WHIRL_REVOLUTIONS_MIN", "WHIRL_CONTACT_
            "first_impact", "rolling_time", "speed_loss", "summary_row", "synthetic_result",
            "smoothed_impact_peak", "RING_SMOOTHING_S", "whirl_history", "per_tdb", "first_impact_peaks",
            "impact_peak_error", "surface_speed_ratio", "race_catch_up_time", "race_offset_rate",
-           "time_force_exceeds"]
+           "time_force_exceeds", "rocking_load"]
 
 LABELS = ("no_contact", "bouncing", "rolling", "forward_whirl", "backward_whirl")
 
@@ -632,6 +632,55 @@ def whirl_history(result, clearance_m: float, window_s: float = 0.01, settled_af
             "psi_settled_deg": np.degrees(np.arctan2(y[settled], x[settled])),
             "rocking_hz": float(np.fft.rfftfreq(tg.size, tg[1] - tg[0])[np.argmax(spec)]),
             "pendulum_hz": math.sqrt(GRAVITY_M_S2 / clearance_m) / (2 * math.pi)}
+
+
+def rocking_load(result, static_load_N, settled_after_s: float = 0.5) -> dict:
+    """A journal rocking at the bottom of its race, and the contact load that rocking adds.
+
+    A journal rolling in a race of clearance ``c`` is a pendulum of length ``c``: at angle
+    ``theta`` from the bottom its contact load is ``W (3 cos theta - 2 cos theta_0)``, whose time
+    mean is ``W (1 + <theta^2> / 2)`` to second order (``<theta^2> = theta_0^2 / 2`` for a
+    sinusoidal swing). How far it swings is set by the energy the bounces leave behind, which varies
+    from run to run (chaotic bouncing); the relation between swing and load does not.
+
+    ``theta`` is the orbit angle from the bottom (``psi + 90 deg``) of the shaft centre relative to
+    its outer race, after ``settled_after_s``; means are time-weighted (steps are not uniform).
+
+    Returns
+    -------
+    dict
+        ``theta_rms_deg`` (2,), ``theta_centre_deg`` (2,): the mean angle (0 for a swing centred on
+        the bottom), ``theta_max_deg`` (2,), ``load_excess`` (2,): mean contact force over
+        ``static_load_N`` minus 1, and ``pendulum_excess`` (2,): ``<theta^2> / 2``.
+
+    Examples
+    --------
+    A 15 degree swing about the bottom of a 0.1 mm race, with the pendulum's load:
+
+    >>> t = np.linspace(0.0, 1.0, 40001)
+    >>> th = np.radians(15.0) * np.sin(2 * np.pi * 50 * t)
+    >>> orbit = 1e-4 * np.column_stack([np.sin(th), -np.cos(th)])
+    >>> load = 100.0 * (3 * np.cos(th) - 2 * np.cos(np.radians(15.0)))
+    >>> r = rocking_load(synthetic_result(t, orbit, load, 1885.0), [100.0, 100.0])
+    >>> np.round(r["theta_rms_deg"], 2).tolist(), np.round(r["theta_centre_deg"], 6).tolist()
+    ([10.61, 10.61], [0.0, 0.0])
+    >>> bool(np.allclose(r["load_excess"], r["pendulum_excess"], rtol=0.01))
+    True
+    """
+    _check_result(result)
+    t = np.asarray(result.t, dtype=float)
+    rel = np.asarray(result.displacement_m, dtype=float) - np.asarray(result.outer_race_m, dtype=float)
+    late = t > settled_after_s
+    if np.count_nonzero(late) < 3:
+        raise ValueError(f"settled_after_s = {settled_after_s!r} leaves fewer than 3 samples of a run "
+                         f"that ends at {t[-1]:.3g} s; accepted: below the run's end")
+    theta = np.arctan2(rel[late, :, 0], -rel[late, :, 1])          # 0 at the bottom, + towards +x
+    w = np.gradient(t[late])[:, None]                               # time weights
+    m2 = (theta ** 2 * w).sum(axis=0) / w.sum()
+    fc = (np.asarray(result.contact_force_N, dtype=float)[late] * w).sum(axis=0) / w.sum()
+    return {"theta_rms_deg": np.degrees(np.sqrt(m2)), "theta_centre_deg": np.degrees((theta * w).sum(axis=0) / w.sum()),
+            "theta_max_deg": np.degrees(np.abs(theta).max(axis=0)),
+            "load_excess": fc / np.asarray(static_load_N, dtype=float) - 1.0, "pendulum_excess": m2 / 2.0}
 
 
 def synthetic_result(t, orbit_m, contact_force_N, rotor_speed_rad_s, **fields) -> DropResult:
