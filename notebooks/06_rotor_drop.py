@@ -29,9 +29,10 @@ import numpy as np
 from IPython.display import Markdown, display
 
 from rotordrop import drop_tables as tables
-from rotordrop import load_paper_results, plots
+from rotordrop import load_paper_results, plots, work_precision
 from rotordrop.book import save_figure
 from rotordrop.drop import DropCase, classify, simulate, simulate_each, simulate_timed
+from rotordrop.drop.case import DEFAULT_RTOL
 from rotordrop.drop.diagnostics import (first_impact, first_impact_peaks, impact_peak_error, per_tdb,
                                         rocking_load, rolling_time, speed_loss, whirl_history)
 from rotordrop.drop.energy import budget_residual, budget_terms, spin_exchange
@@ -435,19 +436,52 @@ assert budget_residual(whirl_runs["imex"].energy) < 1e-3 * whirl_runs["imex"].en
 
 # %% [markdown]
 # All three give the first impact to ~0.1 % and the speed loss to ≤ 0.06 % of the tight run (asserted
-# to 1 %). Lawson's longer steps make one run's last half "rolling" at TDB1, where the others still
-# call it "bouncing". The regime at 0.35 s is a snapshot of a bouncing that is about to settle, not a
+# to 1 %). The tight run calls the last half of its 0.35 s "rolling", the three at their defaults
+# still "bouncing": the regime at 0.35 s is a snapshot of a bouncing that is about to settle, not a
 # converged label. The IMEX run's energy residual, 5e-4 J, is three times DOPRI5's and still
 # about 2 % of the 31 mJ that the fall releases. When the bouncing settles into rolling is
 # itself chaotic. A change of rtol by one part in a thousand moves it by ~5 ms with DOPRI5 and by
 # ~15 ms with the longer IMEX steps (`tests/test_imex.py` averages over such nudges), so the table's
 # rolling times agree to that spread, not better. In whirl the labels and whirl speed ratios agree,
 # and the IMEX integrator takes about a third of the steps of the other two. Its energy budget
-# closes to about 0.15 ‰ of the work the friction dissipates (246 J over the 0.3 s), near DOPRI5's
-# 0.09 ‰. Chapter 11 reruns 96 drops of its maps with "imex" and compares the probability of whirl
+# closes to about 0.16 ‰ of the work the friction dissipates (246 J over the 0.3 s), near DOPRI5's
+# 0.11 ‰. Chapter 11 reruns 96 drops of its maps with "imex" and compares the probability of whirl
 # cell by cell. With 8 drops a cell, that test finds only large differences (about 0.5 in
 # probability), and none is found. The bench (`python -m rotordrop bench`) times the three over 1 s;
 # `docs/speed.md` has its numbers.
+#
+# **At equal accuracy.** Each integrator above runs at its own default tolerance, so the table does
+# not say what each one costs for the *same* accuracy. `rotordrop.work_precision` asks that: all
+# three at five tolerances, with the error of the shaft position at both TDBs after 20 ms (the
+# first impact and two rebounds, before the bouncing amplifies errors much) against a Lawson run at
+# rtol 1e-9, which DOPRI5 at 1e-9 reproduces to 0.0002 µm. The table is committed
+# (`data/tables/work_precision.csv`; the command that regenerates it, ~1 min, is in its header);
+# its real-time factors are from one run, the errors and steps are not machine-dependent.
+
+# %%
+wp = work_precision.read_table()
+display(Markdown(tables.work_precision(wp, DEFAULT_RTOL)))
+
+# %%
+wp_row = {(r["integrator"], r["rtol"]): r for r in wp}
+dopri5_err = wp_row[("dopri5", DEFAULT_RTOL["dopri5"])]["state_error_um"]
+assert wp_row[("lawson", DEFAULT_RTOL["lawson"])]["state_error_um"] > 3 * dopri5_err   # DOPRI5's default is far tighter
+# the loosest tolerance within 1.5x of DOPRI5's default error: 3e-7 for Lawson, 1e-7 for IMEX ...
+assert work_precision.rtol_for(wp, "lawson", 1.5 * dopri5_err) == 3e-7
+assert work_precision.rtol_for(wp, "imex", 1.5 * dopri5_err) == 1e-7
+# ... where Lawson takes more than half DOPRI5's steps and IMEX more than all of them
+dopri5_steps = wp_row[("dopri5", DEFAULT_RTOL["dopri5"])]["steps"]
+assert 0.5 < wp_row[("lawson", 3e-7)]["steps"] / dopri5_steps < 0.7 and wp_row[("imex", 1e-7)]["steps"] > dopri5_steps
+
+# %% [markdown]
+# DOPRI5 at its default tolerance is about 4.5 times more accurate than Lawson at its default,
+# because its step is held by stability (37.8 µs), not by its tolerance. To match it, Lawson needs
+# rtol 3e-7 and then takes 1.7x fewer steps than DOPRI5 (a step of either costs about the same), and
+# IMEX needs 1e-7 and takes more steps than DOPRI5. So on the reference drop the gain of carrying
+# the modes exactly is ~1.7x at equal accuracy, ~2x at each integrator's default. The first impact
+# is a converged number for all of them (≤ 0.2 %). The 50 ms window maximum is not, for the looser
+# tolerances: one of the rebounds that end the window can overtake the first impact. The table's
+# window column is the worst of three runs with rtol nudged by one part in a thousand.
 
 # %% [markdown]
 # ### Mode count

@@ -33,7 +33,7 @@ from .units import rad_s_to_rpm, rpm_to_rad_s
 __all__ = ["DROP_ASSUMPTIONS", "PAPER_FORCES", "method_choices", "assumptions", "run_cost", "fig9_paper_lines",
            "fig10_notes", "spin_down", "energy_at_end", "impact_estimate", "force_requirements",
            "paper_displacements", "spin_energy_and_rating", "tolerance", "integrators", "mode_count", "residual_vectors",
-           "friction_band", "whirl_history_table", "whirl_runs", "lagged", "claims"]
+           "friction_band", "whirl_history_table", "whirl_runs", "lagged", "claims", "work_precision"]
 
 #: the machine inputs of ``data/machine.toml`` that matter most for a drop: (section, key)
 DROP_ASSUMPTIONS = (("contact", "mu_kinetic"), ("contact", "mu_static"), ("contact", "contact_length_m"),
@@ -398,6 +398,26 @@ def integrators(runs: dict, walls: dict) -> str:
     return markdown_table(["integrator", "steps", "wall (integrator) [s]", "first impact TDB1 / TDB2 [N]",
                            "rolling from, TDB1 / TDB2 [s]", "speed loss [rad/s]", "regime", "whirl ratio",
                            "energy residual [J]"], rows)
+
+
+def work_precision(rows, defaults) -> str:
+    """The committed work-precision table (``rotordrop.work_precision.read_table``): per integrator
+    and rtol the state error at 20 ms, the 50 ms window and first-impact errors, and the 1 s drop's
+    steps and real-time factor; ``defaults`` {integrator: rtol} marks each one's default.
+
+    >>> row = {"integrator": "lawson", "rtol": 1e-6, "state_error_um": 0.0734, "window_peak_err": 0.0007,
+    ...        "first_impact_err": 0.0006, "steps": 12435, "rtf": 9.1}
+    >>> work_precision([row], {"lawson": 1e-6}).splitlines()[2]
+    '| lawson | 1e-06 (default) | 0.073 | 0.07 % | 0.06 % | 12435 | 9.1 |'
+    """
+    out = []
+    for r in rows:
+        mark = " (default)" if defaults.get(r["integrator"]) == r["rtol"] else ""
+        out.append((r["integrator"], f"{r['rtol']:.0e}{mark}", f"{r['state_error_um']:.3f}",
+                    f"{100 * r['window_peak_err']:.2g} %", f"{100 * r['first_impact_err']:.2g} %", r["steps"],
+                    f"{r['rtf']:.1f}"))
+    return markdown_table(["integrator", "rtol", "position error at 20 ms [µm]", "50 ms peak error (nudged)",
+                           "first-impact error", "steps (1 s)", "real-time factor"], out)
 
 
 def mode_count(runs: dict, walls: dict, free_free_hz, default_modes: int, t_end_s: float) -> str:

@@ -29,11 +29,12 @@ the committed table, its header naming the commands that regenerate it.
 """
 from __future__ import annotations
 
-import csv
 import json
 import math
 import statistics
 from pathlib import Path
+
+from . import csv_table
 
 __all__ = ["cell", "fisher_p", "integrator_agreement", "agreement_table", "design_ranking", "reachable",
            "map_matrix", "onset_curve", "wilson_interval", "drop_outcome", "cell_key", "load_rows", "summarise",
@@ -415,17 +416,8 @@ def load_rows(root) -> list:
 def write_table(cells, path, header=(), regenerate=REGENERATE, duration="~15 min") -> Path:
     """Write the cells as CSV with ``#`` comment lines first (``header``, then how to regenerate:
     ``regenerate``, the regime map's :data:`REGENERATE` by default, taking ``duration``)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with open(path, "w", newline="") as fh:
-        for line in (*header, f"Regenerate (from the repository root, {duration} on 2 cores):", *regenerate):
-            fh.write(f"# {line}\n")
-        w = csv.DictWriter(fh, fieldnames=TABLE_COLUMNS)
-        w.writeheader()
-        for c in cells:
-            w.writerow({k: ("" if c.get(k) is None else (f"{c[k]:.6g}" if isinstance(c[k], float) else c[k]))
-                        for k in TABLE_COLUMNS})
-    return path
+    comments = (*header, f"Regenerate (from the repository root, {duration} on 2 cores):", *regenerate)
+    return csv_table.write(path, cells, TABLE_COLUMNS, comments)
 
 
 def read_table(path) -> list:
@@ -438,23 +430,8 @@ def read_table(path) -> list:
     >>> t["support"], t["n_drops"], t["p_backward_whirl"], t["whirl_ratio_median"]
     ('rigid', 1, 0.0, None)
     """
-    with open(path, newline="") as fh:
-        lines = [ln for ln in fh if not ln.startswith("#")]
-    out = []
-    text = {"grid", "rotor", "race", "support", "n_modes"}
-    for r in csv.DictReader(lines):
-        row = {}
-        for k, v in r.items():
-            if k in text:
-                row[k] = v
-            elif v == "":
-                row[k] = None
-            elif k.startswith("n_"):
-                row[k] = int(float(v))
-            else:
-                row[k] = float(v)
-        out.append(row)
-    return out
+    return csv_table.read(path, text={"grid", "rotor", "race", "support", "n_modes"},
+                          integers=lambda k: k.startswith("n_"))
 
 
 def synthetic_row(support, mu_kinetic, phase, label="rolling", first=1500.0, run_max=None, stopped=None,

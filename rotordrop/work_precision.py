@@ -1,0 +1,137 @@
+"""Accuracy against cost of the three integrators on the reference drop (docs/speed.md, chapter 06).
+
+The bench times each integrator at its own default tolerance. This study asks the other question:
+what does each one cost *at a given accuracy*? For every integrator and relative tolerance
+(``atol`` = ``rtol`` x ``ATOL_PER_RTOL_M``, the ratio of all three defaults) it measures
+
+* ``state_error_um``: the largest error of the shaft position at the two TDBs after
+  ``ERROR_TIME_S`` (20 ms: the first impact and two rebounds), against a Lawson run at rtol 1e-9;
+  before ~30 ms the bouncing has not yet amplified the error much, so this is the method's own;
+* ``window_peak_err``: the bench's ``peak_force_rel_err_vs_tight`` (the largest contact force of
+  the first 50 ms) against that tight run, the worst of rtol and rtol x (1 -+ 1e-3): that window
+  ends in rebounds that part between runs, so a single run can pass by luck;
+* ``first_impact_err``: the first contact event's peak, the converged impact number;
+* ``steps`` and ``wall_s`` (median of ``repeats``) of the 1 s reference drop, and ``rtf``.
+
+Errors and steps do not depend on the machine; wall times do (``rtf`` is one run's).
+
+Regenerate the committed table ``data/tables/work_precision.csv`` (~1 min on 2 cores)::
+
+    python -m rotordrop.work_precision --out data/tables/work_precision.csv
+"""
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+
+import numpy as np
+
+from . import csv_table
+from .params import DATA_DIR
+
+__all__ = ["METHODS", "RTOLS", "ATOL_PER_RTOL_M", "ERROR_TIME_S", "work_precision", "TABLE", "COLUMNS",
+           "write_table", "read_table", "rtol_for", "main"]
+
+METHODS = ("dopri5", "lawson", "imex")
+RTOLS = (1e-5, 3e-6, 1e-6, 3e-7, 1e-7)
+#: atol [m] per unit rtol: the ratio of every integrator's default (e.g. rtol 1e-5, atol 1e-10 m)
+ATOL_PER_RTOL_M = 1e-5
+ERROR_TIME_S = 0.02
+#: the reference of every error: Lawson at this rtol (the modes exact, the step set by accuracy alone)
+TIGHT_RTOL = 1e-9
+RTOL_NUDGES = (-1e-3, 1e-3)
+TABLE = DATA_DIR / "tables" / "work_precision.csv"
+COLUMNS = ("integrator", "rtol", "atol_m", "state_error_um", "window_peak_err", "first_impact_err", "steps",
+           "wall_s", "rtf")
+REGENERATE = "python -m rotordrop.work_precision --out data/tables/work_precision.csv"
+
+
+def _position(result) -> np.ndarray:
+    return np.asarray(result.displacement_m[-1], dtype=float).ravel()
+
+
+def work_precision(case=None, methods=METHODS, rtols=RTOLS, timing=True, repeats=3, progress=None) -> list:
+    """One row per integrator and rtol (module docstring); ``case``: the 1 s reference drop by default.
+
+    ``timing=False`` leaves out the 1 s runs (``steps``, ``wall_s``, ``rtf`` are then None).
+    """
+    from .drop import DropCase, simulate
+    from .drop.diagnostics import first_impact_peaks
+    from .drop.peaks import IMPACT_WINDOW_S
+    case = DropCase(t_end_s=1.0) if case is None else case
+    tight = case.replace(integrator="lawson", rtol=TIGHT_RTOL, atol_m=TIGHT_RTOL * ATOL_PER_RTOL_M)
+    ref_position = _position(simulate(tight.replace(t_end_s=ERROR_TIME_S)))
+    ref_window = simulate(tight.replace(t_end_s=IMPACT_WINDOW_S))
+    ref_peaks, ref_first = ref_window.impact_peaks(), first_impact_peaks(ref_window)
+    rows = []
+    for method in methods:
+        for rtol in rtols:
+            c = case.replace(integrator=method, rtol=rtol, atol_m=rtol * ATOL_PER_RTOL_M)
+            err = _position(simulate(c.replace(t_end_s=ERROR_TIME_S))) - ref_position
+            window = simulate(c.replace(t_end_s=IMPACT_WINDOW_S))
+            peak_err = [float(np.max(np.abs(w.impact_peaks() / ref_peaks - 1.0)))
+                        for w in [window] + [simulate(c.replace(t_end_s=IMPACT_WINDOW_S, rtol=rtol * (1 + e),
+                                                                atol_m=rtol * ATOL_PER_RTOL_M))
+                                             for e in RTOL_NUDGES]]
+            row = {"integrator": method, "rtol": rtol, "atol_m": c.atol_m,
+                   "state_error_um": float(np.max(np.abs(err)) * 1e6), "window_peak_err": max(peak_err),
+                   "first_impact_err": float(np.max(np.abs(first_impact_peaks(window) / ref_first - 1.0))),
+                   "steps": None, "wall_s": None, "rtf": None}
+            if timing:
+                simulate(c.replace(t_end_s=1e-3))          # compile / load the numba cache
+                walls = []
+                for _ in range(repeats):
+                    res = simulate(c)
+                    walls.append(res.stats["wall_s"])
+                wall = statistics.median(walls)
+                row.update(steps=int(res.stats["steps"]), wall_s=wall, rtf=c.t_end_s / wall)
+            rows.append(row)
+            if progress:
+                progress(row)
+    return rows
+
+
+def write_table(rows, path=TABLE):
+    """The rows as the committed CSV, with what they are and how to regenerate them."""
+    comments = ["Work-precision of the integrators on the reference drop (rotordrop.work_precision, docs/speed.md):",
+                f"state_error_um: TDB shaft position at {ERROR_TIME_S * 1e3:.0f} ms vs Lawson at rtol {TIGHT_RTOL:g};"
+                " window_peak_err: 50 ms peak force, worst of rtol and rtol x (1 -+ 1e-3); steps, wall_s, rtf: 1 s drop.",
+                "Errors and steps do not depend on the machine; wall_s and rtf are one run's (median of 3).",
+                "Regenerate (from the repository root, ~1 min on 2 cores):", REGENERATE]
+    return csv_table.write(path, rows, COLUMNS, comments)
+
+
+def read_table(path=TABLE) -> list:
+    """The committed table (``write_table``) as a list of dicts."""
+    return csv_table.read(path, text={"integrator"}, integers=lambda k: k == "steps")
+
+
+def rtol_for(rows, integrator: str, max_state_error_um: float):
+    """The loosest rtol of ``integrator`` in ``rows`` whose state error is within ``max_state_error_um``
+    (None if none is).
+
+    >>> rows = [{"integrator": "a", "rtol": 1e-5, "state_error_um": 0.3},
+    ...         {"integrator": "a", "rtol": 1e-6, "state_error_um": 0.02}]
+    >>> rtol_for(rows, "a", 0.05), rtol_for(rows, "a", 0.01)
+    (1e-06, None)
+    """
+    ok = [r["rtol"] for r in rows if r["integrator"] == integrator and r["state_error_um"] <= max_state_error_um]
+    return max(ok) if ok else None
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m rotordrop.work_precision", description=__doc__.split("\n")[0])
+    ap.add_argument("--out", default=None, help="write the table here (CSV)")
+    ap.add_argument("--repeats", type=int, default=3)
+    args = ap.parse_args(argv)
+    from .validation import check_int
+    check_int("work_precision", "repeats", args.repeats, 1, 20)
+    rows = work_precision(repeats=args.repeats, progress=lambda r: print({k: r[k] for k in COLUMNS}, flush=True))
+    if args.out:
+        print(f"wrote {write_table(rows, args.out)}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
