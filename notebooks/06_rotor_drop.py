@@ -455,7 +455,7 @@ assert budget_residual(whirl_runs["imex"].energy) < 1e-3 * whirl_runs["imex"].en
 # three at five tolerances, with the error of the shaft position at both TDBs after 20 ms (the
 # first impact and two rebounds, before the bouncing amplifies errors much) against a Lawson run at
 # rtol 1e-9, which DOPRI5 at 1e-9 reproduces to 0.0002 µm. The table is committed
-# (`data/tables/work_precision.csv`; the command that regenerates it, ~1 min, is in its header);
+# (`data/tables/work_precision.csv`; the command that regenerates it, ~20 s, is in its header);
 # its real-time factors are from one run, the errors and steps are not machine-dependent.
 
 # %%

@@ -15,7 +15,7 @@ what does each one cost *at a given accuracy*? For every integrator and relative
 
 Errors and steps do not depend on the machine; wall times do (``rtf`` is one run's).
 
-Regenerate the committed table ``data/tables/work_precision.csv`` (~1 min on 2 cores)::
+Regenerate the committed table ``data/tables/work_precision.csv`` (~20 s on 2 cores)::
 
     python -m rotordrop.work_precision --out data/tables/work_precision.csv
 """
@@ -98,7 +98,7 @@ def write_table(rows, path=TABLE):
                 f"state_error_um: TDB shaft position at {ERROR_TIME_S * 1e3:.0f} ms vs Lawson at rtol {TIGHT_RTOL:g};"
                 " window_peak_err: 50 ms peak force, worst of rtol and rtol x (1 -+ 1e-3); steps, wall_s, rtf: 1 s drop.",
                 "Errors and steps do not depend on the machine; wall_s and rtf are one run's (median of 3).",
-                "Regenerate (from the repository root, ~1 min on 2 cores):", REGENERATE]
+                "Regenerate (from the repository root, ~20 s on 2 cores):", REGENERATE]
     return csv_table.write(path, rows, COLUMNS, comments)
 
 
