@@ -1,11 +1,13 @@
 """The inner-race predictor (``kernel.predict_offset``, ``simulate.RACE_PREDICTOR``) changes the
 cost of the race equilibrium, not its answer: results move only at the Newton tolerance.
 
-Numbers behind these bounds (one run, 1 s drops): reference drop (DOPRI5) 4.12 -> 3.07 Newton
-iterations per right-hand-side call (both bearings), first-impact peaks 4e-12 apart, energy
-residual 1.889e-4 J both ways; whirl case (mu_k 0.3, phase 0) 5.11 -> 3.82 iterations per call,
-"backward_whirl" at both TDBs either way; the whirl's energy residual 0.035 -> 0.041 J, inside
-the 0.032-0.044 J that rtol x (1 -+ 1e-6) gives with the predictor off (the whirl is chaotic).
+Numbers behind these bounds (one run, 1 s drops, with Newton's stopping rule
+``kernel.newton_converged``): reference drop (DOPRI5) 3.40 -> 1.89 Newton iterations per
+right-hand-side call (both bearings), first-impact peaks 4e-9 apart, energy residual 1.889e-4 J
+both ways; whirl case (mu_k 0.3, phase 0) 4.23 -> 2.67 iterations per call, "backward_whirl" at
+both TDBs either way; the whirl's energy residual 0.043 -> 0.047 J (the whirl is chaotic: before
+the stopping rule, 0.035 -> 0.041 J, inside the 0.032-0.044 J that rtol x (1 -+ 1e-6) gave with
+the predictor off).
 """
 import importlib
 import math

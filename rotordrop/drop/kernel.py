@@ -136,7 +136,8 @@ def newton_offset(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, mu_fixed, max_iter)
     light load and the plain Newton step can cycle), and no step that opens the contact (the
     residual is not smooth there). Returns ``(dx, dy, iterations, state, sx, sy)``: the solution,
     ``iterations < 0`` if it did not converge, and the ``contact_state`` at ``d - s``, the point
-    before the last (converged, below ``NEWTON_STEP_TOL_M``) step ``s = (sx, sy)``, from which
+    before the last step ``s = (sx, sy)`` (below ``NEWTON_STEP_TOL_M``, or one after which
+    ``newton_converged`` estimates the error left below ``NEWTON_ERROR_TOL_M``), from which
     ``converged_state`` extrapolates the forces at the solution.
     """
     gap = p.race_bore_radius_m - p.shaft_radius_m
