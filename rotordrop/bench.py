@@ -33,6 +33,10 @@ numba compile warm-up. Reported (one JSON object with ``--json``):
   ``whirl_<method>_*`` steps, labels, whirl speed ratios and energy residuals); the headline
   ``real_time_factor`` and ``whirl_real_time_factor`` are the default integrator's. These ratios,
   measured in one process, are the figures that decide on a shared, noisy machine;
+* ``speedup_vs_dopri5_equal_accuracy`` (and ``imex_...``): the same ratio with Lawson and IMEX at
+  the tolerance where they are as accurate as DOPRI5's default (``equal_accuracy_rtol``, from
+  ``data/tables/work_precision.csv``: ``equal_accuracy_speed``), the honest figure for "faster at
+  the same accuracy";
 * ``whirl_step_limits``: what holds the whirl's Lawson step (``whirl_step_limits``): the median
   step beside the explicit stability limit of the remainder with and without the race spin, and
   the race-spin rate of the stick band (``drop.stiffness``);
@@ -103,6 +107,30 @@ def compare_methods(case, repeats=3) -> dict:
     return ({"methods": out, "speedup_vs_dopri5": walls["dopri5"] / walls["lawson"],
              "imex_speedup_vs_dopri5": walls["dopri5"] / walls["imex"]},
             results[case.integrator], tights[case.integrator])
+
+
+def equal_accuracy_speed(case, repeats=3, table=None) -> dict:
+    """DOPRI5 at its default against Lawson and IMEX at the tolerance where they are as accurate.
+
+    ``rotordrop.work_precision``'s committed table gives, per integrator, the loosest rtol whose
+    20 ms position error is within 1.5x of DOPRI5's at its default (``work_precision.rtol_for``);
+    the three are then timed on ``case``, repeats interleaved. ``speedup_vs_dopri5_equal_accuracy``
+    is DOPRI5's median wall over Lawson's, ``imex_...`` the same for IMEX.
+    """
+    from . import work_precision
+    from .drop.case import DEFAULT_ATOL_M, DEFAULT_RTOL
+    rows = work_precision.read_table() if table is None else table
+    ref = next(r for r in rows if r["integrator"] == "dopri5" and r["rtol"] == DEFAULT_RTOL["dopri5"])
+    rtols = {m: work_precision.rtol_for(rows, m, 1.5 * ref["state_error_um"]) for m in ("lawson", "imex")}
+    cases = {"dopri5": case.replace(integrator="dopri5", rtol=DEFAULT_RTOL["dopri5"], atol_m=DEFAULT_ATOL_M["dopri5"])}
+    cases.update({m: case.replace(integrator=m, rtol=r, atol_m=r * work_precision.ATOL_PER_RTOL_M)
+                  for m, r in rtols.items() if r is not None})
+    walls, results = _interleaved(cases, repeats)
+    out = {"equal_accuracy_rtol": rtols,
+           "equal_accuracy_steps": {m: results[m].stats["steps"] for m in cases}}
+    for m, key in (("lawson", "speedup_vs_dopri5_equal_accuracy"), ("imex", "imex_speedup_vs_dopri5_equal_accuracy")):
+        out[key] = walls["dopri5"] / walls[m] if m in walls else None
+    return out
 
 
 def where_the_time_goes(case, repeats=3) -> dict:
@@ -265,6 +293,7 @@ def run_bench(t_end_s=1.0, repeats=3, baseline_window_s=0.012, machine=None) -> 
         raise ValueError(f"bench.t_end = {t_end_s:g} s ends before the first impact (no contact force in "
                          f"the run; the shaft falls the air gap in ~4.5 ms): accepted t_end >= 0.01 s")
     methods, res, tight = compare_methods(case, repeats)
+    equal = equal_accuracy_speed(case, repeats)
     wall = methods["methods"][case.integrator]["wall_s"]
     pk = res.peaks()
     pt = tight.peaks()
@@ -297,6 +326,7 @@ def run_bench(t_end_s=1.0, repeats=3, baseline_window_s=0.012, machine=None) -> 
         "speedup_vs_solve_ivp": (bwall / baseline_window_s) / (kwall / baseline_window_s),
         "repeats": repeats,
         **methods,
+        **equal,
         **whirl,
         **predictor,
         **cost,
