@@ -72,7 +72,7 @@ plt.show()
 # ## The live explorer
 #
 # Pick a *preset* to set every control at once: the paper's cases (no support, Design_1–5, $C_{s1}$,
-# $C_{s2}$), the whirl cases (a free race or a seized one with $\mu_d$ = 0.3, 1 s) and the paper-like
+# $C_{s2}$), the whirl cases (a free race or a seized one with $\mu_k$ = 0.3, 1 s) and the paper-like
 # model (no gyroscopics, no damping, optionally a rigid rotor). *Pin this run* keeps the current drop
 # and overlays it (grey, dashed) on the next, with a table of the differences. *Show the instant* and
 # the time slider (or the *play* button) mark where the shaft centre, the contact point (a star, with its force) and a mark
@@ -86,8 +86,8 @@ plt.show()
 #
 # Things to try: choose *paper: Design_1* (the thinnest ring) and compare it with *paper: no support*;
 # set *support* to *custom* with a 0.30 mm ring and read why it is refused; choose a whirl preset and
-# read the regime. As notebook 06 finds, the paper's drop ($\mu_d$ = 0.1) does **not whirl**: it bounces,
-# then rolls at the bottom of the race ("rolling" over a 1 s run). At $\mu_d$ = 0.3 it goes into
+# read the regime. As notebook 06 finds, the paper's drop ($\mu_k$ = 0.1) does **not whirl**: it bounces,
+# then rolls at the bottom of the race ("rolling" over a 1 s run). At $\mu_k$ = 0.3 it goes into
 # dry-friction backward whirl (whirl ratio about -0.4 with a free race), and with a seized race the
 # whirl throws the shaft to the magnetic bearings' air gap within ~31 ms.
 
@@ -96,9 +96,9 @@ ex = Explorer(m, out_dir=Path(tempfile.mkdtemp()) / "explorer_export")
 display(ex.widget)
 
 # %%
-ex.preset.value = "whirl: free race, μ_d 0.3"
+ex.preset.value = "whirl: free race, μ_k 0.3"
 free = ex.numbers
-ex.preset.value = "whirl: seized race, μ_d 0.3"
+ex.preset.value = "whirl: seized race, μ_k 0.3"
 seized = ex.result
 print(f"free race: {free['regime']}, whirl ratio {free['whirl_ratio'][0]:+.2f} / {free['whirl_ratio'][1]:+.2f}; "
       f"seized race: {seized.stopped}")

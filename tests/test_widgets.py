@@ -58,9 +58,9 @@ def test_presets_set_the_paper_and_whirl_cases():
     m = load_machine()
     for name, support in (("paper: no support", "rigid"), ("paper: Design_3", "design3"), ("paper: Cs2", "Cs2")):
         assert case_from_values(preset_values(name, m), m).support == support
-    seized = case_from_values(preset_values("whirl: seized race, μ_d 0.3", m), m)
+    seized = case_from_values(preset_values("whirl: seized race, μ_k 0.3", m), m)
     assert seized.machine.bearing.inner_race_inertia_kg_m2 == 1.0 and seized.mu_kinetic == 0.3
-    free = case_from_values(preset_values("whirl: free race, μ_d 0.3", m), m)
+    free = case_from_values(preset_values("whirl: free race, μ_k 0.3", m), m)
     assert free.machine.bearing.inner_race_inertia_kg_m2 == m.bearing.inner_race_inertia_kg_m2
     # the whirl presets run the Lawson-IMEX integrator (same whirl statistics, ~3x faster); the rest the study's
     assert free.integrator == seized.integrator == "imex"

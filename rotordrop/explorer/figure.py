@@ -44,7 +44,7 @@ def _title(case, n) -> str:
     from ..support import resolve_support
     s = resolve_support(case.machine, case.support)
     sup = "no support" if s.rigid else f"Ks {s.stiffness_N_m:.3g} N/m, Cs {s.damping_N_s_m:.3g} N s/m"
-    head = (f"{case.speed_rpm:.0f} rpm, μ_d {case.mu_kinetic:.2f}, gap {case.air_gap_m * 1e6:.0f} µm, "
+    head = (f"{case.speed_rpm:.0f} rpm, μ_k {case.mu_kinetic:.2f}, gap {case.air_gap_m * 1e6:.0f} µm, "
             f"e {case.eccentricity_m * 1e6:.2f} µm, phase {np.degrees(case.drop_phase_rad):.0f}°, {sup}")
     if n is None:
         return head

@@ -33,7 +33,7 @@ __all__ = ["SLIDERS", "TOGGLES", "SUPPORTS", "INTEGRATOR_CHOICES", "PRESETS", "d
 #: name -> (label, min, max, step, unit). The air gap stays below the magnetic bearings' 0.2 mm.
 SLIDERS = {
     "speed_rpm": ("speed", 0.0, 30000.0, 500.0, "rpm"),
-    "mu_kinetic": ("friction μ_d", 0.0, 0.5, 0.01, "-"),
+    "mu_kinetic": ("friction μ_k", 0.0, 0.5, 0.01, "-"),
     "ring_thickness_mm": ("ring thickness", 0.30, 1.00, 0.01, "mm"),
     "damping_ratio": ("ring damping ζ", 0.0, 0.5, 0.001, "-"),
     "air_gap_um": ("air gap", 25.0, 195.0, 5.0, "µm"),
@@ -65,8 +65,8 @@ _SUPPORT_PRESETS = {"paper: no support": "rigid", **{f"paper: Design_{k}": f"des
 #: preset name -> the values it changes from ``default_values`` (every other control is reset)
 PRESETS = {
     **{name: {"support": s} for name, s in _SUPPORT_PRESETS.items()},
-    "whirl: free race, μ_d 0.3": {"mu_kinetic": 0.3, "t_end_s": 1.0, "integrator": "imex"},
-    "whirl: seized race, μ_d 0.3": {"mu_kinetic": 0.3, "seized_race": True, "t_end_s": 1.0, "integrator": "imex"},
+    "whirl: free race, μ_k 0.3": {"mu_kinetic": 0.3, "t_end_s": 1.0, "integrator": "imex"},
+    "whirl: seized race, μ_k 0.3": {"mu_kinetic": 0.3, "seized_race": True, "t_end_s": 1.0, "integrator": "imex"},
     "paper-like: no gyroscopics, no damping": {"gyroscopic": False, "modal_damping": False},
     "paper-like: rigid rotor, no gyroscopics, no damping": {"gyroscopic": False, "modal_damping": False,
                                                             "rigid_rotor": True},
