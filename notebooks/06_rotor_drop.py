@@ -201,9 +201,9 @@ assert all(tr < 0.35 for tr in t_rolls)
 assert np.all(np.abs(ref.slip_velocity_m_s[late]) < ref.meta["case"]["slip_velocity_reg_m_s"])
 assert np.allclose(ref.race_speed_rad_s[-1] * R_i, ref.rotor_speed_rad_s[-1] * R_s, rtol=1e-3)  # rolling
 # the mean contact force while rolling is the beam-statics share of the weight plus the centripetal
-# load of the rocking (section 5): a pendulum adds <theta^2>/2 of it, whatever swing the bounces left
+# load of the rocking (section 5): what a pendulum's swing adds (~<theta^2>/2), whatever swing the bounces left
 rock = rocking_load(ref, W_b, settled_after_s=0.5)
-assert np.all(rock["load_excess"] > 0) and np.allclose(rock["load_excess"], rock["pendulum_excess"], rtol=0.2)
+assert np.all(rock["load_excess"] > 0) and np.allclose(rock["load_excess"], rock["pendulum_excess"], rtol=0.1)
 
 # %% [markdown]
 # The races roll from about a quarter of a second on (0.24 s at TDB1, 0.28 s at TDB2). The rotor
@@ -436,25 +436,26 @@ assert budget_residual(whirl_runs["imex"].energy) < 1e-3 * whirl_runs["imex"].en
 
 # %% [markdown]
 # All three give the first impact to ~0.1 % and the speed loss to ≤ 0.06 % of the tight run (asserted
-# to 1 %). The tight run calls the last half of its 0.35 s "rolling", the three at their defaults
-# still "bouncing": the regime at 0.35 s is a snapshot of a bouncing that is about to settle, not a
-# converged label. The IMEX run's energy residual, 5e-4 J, is three times DOPRI5's and still
-# about 2 % of the 31 mJ that the fall releases. When the bouncing settles into rolling is
+# to 1 %). The label of the last half of 0.35 s ("rolling" or "bouncing") can differ between runs
+# that differ only at the solver tolerance: the regime at 0.35 s is a snapshot of a bouncing that is
+# about to settle, not a converged label. The IMEX run's energy residual, ~5e-4 J, is 2-3 times
+# DOPRI5's and still under 2 % of the 31 mJ that the fall releases. When the bouncing settles into rolling is
 # itself chaotic. A change of rtol by one part in a thousand moves it by ~5 ms with DOPRI5 and by
 # ~15 ms with the longer IMEX steps (`tests/test_imex.py` averages over such nudges), so the table's
 # rolling times agree to that spread, not better. In whirl the labels and whirl speed ratios agree,
 # and the IMEX integrator takes about a third of the steps of the other two. Its energy budget
-# closes to about 0.16 ‰ of the work the friction dissipates (246 J over the 0.3 s), near DOPRI5's
-# 0.11 ‰. Chapter 11 reruns 96 drops of its maps with "imex" and compares the probability of whirl
+# closes to 0.1–0.2 ‰ of the work the friction dissipates (246 J over the 0.3 s), as DOPRI5's does
+# (the whirl is chaotic, so the residual moves within that range from one version of the engine to
+# the next). Chapter 11 reruns 96 drops of its maps with "imex" and compares the probability of whirl
 # cell by cell. With 8 drops a cell, that test finds only large differences (about 0.5 in
 # probability), and none is found. The bench (`python -m rotordrop bench`) times the three over 1 s;
 # `docs/speed.md` has its numbers.
 #
 # **At equal accuracy.** Each integrator above runs at its own default tolerance, so the table does
 # not say what each one costs for the *same* accuracy. `rotordrop.work_precision` asks that: all
-# three at five tolerances, with the error of the shaft position at both TDBs after 20 ms (the
-# first impact and two rebounds, before the bouncing amplifies errors much) against a Lawson run at
-# rtol 1e-9, which DOPRI5 at 1e-9 reproduces to 0.0002 µm. The table is committed
+# three at six tolerances, with the largest error of the shaft position at both TDBs at 12, 14, 16,
+# 18 and 20 ms (after the first impact and through two rebounds, before the bouncing amplifies
+# errors much) against a Lawson run at rtol 1e-9, which DOPRI5 at 1e-9 reproduces to 0.0002 µm. The table is committed
 # (`data/tables/work_precision.csv`; the command that regenerates it, ~20 s, is in its header);
 # its real-time factors are from one run, the errors and steps are not machine-dependent.
 
@@ -466,22 +467,27 @@ display(Markdown(tables.work_precision(wp, DEFAULT_RTOL)))
 wp_row = {(r["integrator"], r["rtol"]): r for r in wp}
 dopri5_err = wp_row[("dopri5", DEFAULT_RTOL["dopri5"])]["state_error_um"]
 assert wp_row[("lawson", DEFAULT_RTOL["lawson"])]["state_error_um"] > 3 * dopri5_err   # DOPRI5's default is far tighter
-# the loosest tolerance within 1.5x of DOPRI5's default error: 3e-7 for Lawson, 1e-7 for IMEX ...
+# the loosest tolerance as accurate as DOPRI5's default, and within 1.5x of its error
+assert work_precision.rtol_for(wp, "lawson", dopri5_err) == 1e-7
 assert work_precision.rtol_for(wp, "lawson", 1.5 * dopri5_err) == 3e-7
+assert work_precision.rtol_for(wp, "imex", dopri5_err) is None
 assert work_precision.rtol_for(wp, "imex", 1.5 * dopri5_err) == 1e-7
-# ... where Lawson takes more than half DOPRI5's steps and IMEX more than all of them
+# there Lawson saves 1.3-1.7x in steps, and IMEX takes more steps than DOPRI5
 dopri5_steps = wp_row[("dopri5", DEFAULT_RTOL["dopri5"])]["steps"]
-assert 0.5 < wp_row[("lawson", 3e-7)]["steps"] / dopri5_steps < 0.7 and wp_row[("imex", 1e-7)]["steps"] > dopri5_steps
+gain = [dopri5_steps / wp_row[("lawson", rtol)]["steps"] for rtol in (1e-7, 3e-7)]
+assert 1.2 < gain[0] < gain[1] < 1.8 and wp_row[("imex", 1e-7)]["steps"] > dopri5_steps
 
 # %% [markdown]
 # DOPRI5 at its default tolerance is about 4.5 times more accurate than Lawson at its default,
-# because its step is held by stability (37.8 µs), not by its tolerance. To match it, Lawson needs
-# rtol 3e-7 and then takes 1.7x fewer steps than DOPRI5 (a step of either costs about the same), and
-# IMEX needs 1e-7 and takes more steps than DOPRI5. So on the reference drop the gain of carrying
-# the modes exactly is ~1.7x at equal accuracy, ~2x at each integrator's default. The first impact
-# is a converged number for all of them (≤ 0.2 %). The 50 ms window maximum is not, for the looser
-# tolerances: one of the rebounds that end the window can overtake the first impact. The table's
-# window column is the worst of three runs with rtol nudged by one part in a thousand.
+# because its step is held by stability (37.8 µs), not by its tolerance. Lawson is as accurate at
+# rtol 1e-7, with 1.34x fewer steps than DOPRI5 (a step of either costs about the same), and within
+# 1.5x of its error at 3e-7, with 1.71x fewer. IMEX comes within 1.5x only at 1e-7, with more steps
+# than DOPRI5. So on the reference drop the gain of carrying the modes exactly is 1.3–1.7x at equal
+# accuracy, ~2x at each integrator's default. The error does not fall smoothly with the tolerance
+# (Lawson at 5e-6 is luckier than at 3e-6): where a step ends relative to an impact matters. The
+# first impact is a converged number for all of them (≤ 0.2 %). The 50 ms window maximum is not, for
+# the looser tolerances: one of the rebounds that end the window can overtake the first impact. The
+# table's window column is the worst of three runs with rtol nudged by one part in a thousand.
 
 # %% [markdown]
 # ### Mode count
@@ -591,10 +597,12 @@ display(Markdown(tables.whirl_history_table(wh)))
 # is gone. The journals then rock about ψ = −90° like a ball in a bowl: a pendulum of length
 # $c$. Nothing damps that motion (Eq. 5 has no damping and rolling has no resistance), so it
 # keeps the energy the bounces leave behind. How much that is, is a detail of the chaotic
-# bouncing: eight runs of this drop (rtol nudged by ±1e-3, another drop phase, and the engine
-# before and after a change of its Newton stopping rule) swing by 11–27° rms. What holds in every
-# one of them is the pendulum's load: the mean contact force exceeds the static share by
-# $\langle\theta^2\rangle/2$ (`rocking_load`, asserted in §2). With $\mu$ = 0.1–0.15 and a rigid
+# bouncing: runs of this drop that differ only at the solver tolerance (rtol nudged by ±1e-3,
+# another drop phase, another integrator, versions of the engine's Newton stopping rule) swing by
+# 11–29° rms. What holds in every
+# one of them is the pendulum's load: the mean contact force exceeds the static share by what the
+# swing of a pendulum adds, $3J_0(\theta_0) - 2\cos\theta_0 - 1 \approx \langle\theta^2\rangle/2$ for
+# a swing of amplitude $\theta_0$ (`rocking_load`, asserted in §2). With $\mu$ = 0.1–0.15 and a rigid
 # housing this drop never gets near the whirl regime.
 
 # %%
@@ -603,7 +611,7 @@ f_rock, f_pend = wh["rocking_hz"], wh["pendulum_hz"]
 assert np.all(np.abs(turns) < 0.25)                     # no whirl: a fraction of a turn in 1 s
 assert np.all(np.abs(h_norm) < 0.01)                    # << 1 (synchronous forward whirl)
 assert np.all(frac[:, :5].mean(axis=1) < 0.6)           # bouncing at first
-assert np.all(np.mean(Fc[late] > 0, axis=0) > 0.95)     # (almost) permanent contact once rolling (97.6-100 % in 4 runs)
+assert np.all(np.mean(Fc[late] > 0, axis=0) > 0.95)     # (almost) permanent contact once rolling (97-100 % in a dozen runs)
 assert np.all(np.abs(rock["theta_centre_deg"]) < 1)     # rocking about the bottom of the race ...
 assert np.all(rock["theta_max_deg"] < 60)               # ... never climbing its side (the swing: trajectory detail)
 assert abs(f_rock / f_pend - 1) < 0.05                  # rocking like a pendulum of length c

@@ -113,17 +113,18 @@ def equal_accuracy_speed(case, repeats=3, table=None) -> dict:
     """DOPRI5 at its default against Lawson and IMEX at the tolerance where they are as accurate.
 
     ``rotordrop.work_precision``'s committed table gives, per integrator, the loosest rtol whose
-    20 ms position error is within 1.5x of DOPRI5's at its default (``work_precision.rtol_for``);
+    20 ms position error is no larger than DOPRI5's at its default (``work_precision.rtol_for``);
     the three are then timed on ``case``, repeats interleaved. ``speedup_vs_dopri5_equal_accuracy``
-    is DOPRI5's median wall over Lawson's, ``imex_...`` the same for IMEX.
+    is DOPRI5's median wall over Lawson's, ``imex_...`` the same for IMEX (None where no rtol of
+    the table is that accurate).
     """
     from . import work_precision
     from .drop.case import DEFAULT_ATOL_M, DEFAULT_RTOL
     rows = work_precision.read_table() if table is None else table
     ref = next(r for r in rows if r["integrator"] == "dopri5" and r["rtol"] == DEFAULT_RTOL["dopri5"])
-    rtols = {m: work_precision.rtol_for(rows, m, 1.5 * ref["state_error_um"]) for m in ("lawson", "imex")}
+    rtols = {m: work_precision.rtol_for(rows, m, ref["state_error_um"]) for m in ("lawson", "imex")}
     cases = {"dopri5": case.replace(integrator="dopri5", rtol=DEFAULT_RTOL["dopri5"], atol_m=DEFAULT_ATOL_M["dopri5"])}
-    cases.update({m: case.replace(integrator=m, rtol=r, atol_m=r * work_precision.ATOL_PER_RTOL_M)
+    cases.update({m: case.replace(integrator=m, rtol=r, atol_m=work_precision.atol_for(r))
                   for m, r in rtols.items() if r is not None})
     walls, results = _interleaved(cases, repeats)
     out = {"equal_accuracy_rtol": rtols,

@@ -11,6 +11,7 @@ from __future__ import annotations
 import contextlib
 import ctypes
 import functools
+import threading
 
 __all__ = ["single_thread_blas"]
 
@@ -42,15 +43,32 @@ def _loaded_openblas() -> tuple:
     return tuple(out)
 
 
+_lock = threading.Lock()
+_depth = 0          # single_thread_blas blocks open in this process (any thread)
+_saved = []         # the thread counts to restore when the last one closes
+
+
 @contextlib.contextmanager
 def single_thread_blas():
-    """Run the block with every loaded OpenBLAS on one thread, then restore the thread counts."""
+    """Run the block with every loaded OpenBLAS on one thread, then restore the thread counts.
+
+    The thread count is process-wide, so blocks that overlap (nested, or in several threads) share
+    one setting: the first to open saves the counts and sets 1, the last to close restores them.
+    Yields the number of OpenBLAS libraries pinned.
+    """
+    global _depth, _saved
     libs = _loaded_openblas()
-    old = [get() for _, get in libs]
-    for set_, _ in libs:
-        set_(1)
+    with _lock:
+        if _depth == 0:
+            _saved = [get() for _, get in libs]
+            for set_, _ in libs:
+                set_(1)
+        _depth += 1
     try:
         yield len(libs)
     finally:
-        for (set_, _), n in zip(libs, old):
-            set_(n)
+        with _lock:
+            _depth -= 1
+            if _depth == 0:
+                for (set_, _), n in zip(libs, _saved):
+                    set_(n)

@@ -414,8 +414,8 @@ def work_precision(rows, defaults) -> str:
     for r in rows:
         mark = " (default)" if defaults.get(r["integrator"]) == r["rtol"] else ""
         out.append((r["integrator"], f"{r['rtol']:.0e}{mark}", f"{r['state_error_um']:.3f}",
-                    f"{100 * r['window_peak_err']:.2g} %", f"{100 * r['first_impact_err']:.2g} %", r["steps"],
-                    f"{r['rtf']:.1f}"))
+                    f"{100 * r['window_peak_err']:.2g} %", f"{100 * r['first_impact_err']:.2g} %",
+                    "–" if r["steps"] is None else r["steps"], "–" if r["rtf"] is None else f"{r['rtf']:.1f}"))
     return markdown_table(["integrator", "rtol", "position error at 20 ms [µm]", "50 ms peak error (nudged)",
                            "first-impact error", "steps (1 s)", "real-time factor"], out)
 

@@ -1,12 +1,13 @@
 """Accuracy against cost of the three integrators on the reference drop (docs/speed.md, chapter 06).
 
-The bench times each integrator at its own default tolerance. This study asks the other question:
+The bench times each integrator at its own default tolerance (every default is a row here). This study asks the other question:
 what does each one cost *at a given accuracy*? For every integrator and relative tolerance
 (``atol`` = ``rtol`` x ``ATOL_PER_RTOL_M``, the ratio of all three defaults) it measures
 
-* ``state_error_um``: the largest error of the shaft position at the two TDBs after
-  ``ERROR_TIME_S`` (20 ms: the first impact and two rebounds), against a Lawson run at rtol 1e-9;
-  before ~30 ms the bouncing has not yet amplified the error much, so this is the method's own;
+* ``state_error_um``: the largest error of the shaft position at the two TDBs at the times
+  ``ERROR_TIMES_S`` (12-20 ms: after the first impact and through two rebounds), against a Lawson
+  run at rtol 1e-9; before ~30 ms the bouncing has not yet amplified the error much, so this is the
+  method's own. (At a single instant the error can be small by chance: the largest of five is not.)
 * ``window_peak_err``: the bench's ``peak_force_rel_err_vs_tight`` (the largest contact force of
   the first 50 ms) against that tight run, the worst of rtol and rtol x (1 -+ 1e-3): that window
   ends in rebounds that part between runs, so a single run can pass by luck;
@@ -30,14 +31,14 @@ import numpy as np
 from . import csv_table
 from .params import DATA_DIR
 
-__all__ = ["METHODS", "RTOLS", "ATOL_PER_RTOL_M", "ERROR_TIME_S", "work_precision", "TABLE", "COLUMNS",
-           "write_table", "read_table", "rtol_for", "main"]
+__all__ = ["METHODS", "RTOLS", "ATOL_PER_RTOL_M", "ERROR_TIMES_S", "work_precision", "TABLE", "COLUMNS",
+           "write_table", "read_table", "rtol_for", "atol_for", "main"]
 
 METHODS = ("dopri5", "lawson", "imex")
-RTOLS = (1e-5, 3e-6, 1e-6, 3e-7, 1e-7)
+RTOLS = (1e-5, 5e-6, 3e-6, 1e-6, 3e-7, 1e-7)
 #: atol [m] per unit rtol: the ratio of every integrator's default (e.g. rtol 1e-5, atol 1e-10 m)
 ATOL_PER_RTOL_M = 1e-5
-ERROR_TIME_S = 0.02
+ERROR_TIMES_S = (0.012, 0.014, 0.016, 0.018, 0.020)
 #: the reference of every error: Lawson at this rtol (the modes exact, the step set by accuracy alone)
 TIGHT_RTOL = 1e-9
 RTOL_NUDGES = (-1e-3, 1e-3)
@@ -45,6 +46,16 @@ TABLE = DATA_DIR / "tables" / "work_precision.csv"
 COLUMNS = ("integrator", "rtol", "atol_m", "state_error_um", "window_peak_err", "first_impact_err", "steps",
            "wall_s", "rtf")
 REGENERATE = "python -m rotordrop.work_precision --out data/tables/work_precision.csv"
+
+
+def atol_for(rtol: float) -> float:
+    """``rtol`` x ``ATOL_PER_RTOL_M``, rounded so that the defaults come out exactly (1e-6 x 1e-5 is
+    1.0000000000000001e-11 in floating point, not the 1e-11 of ``DropCase``'s default).
+
+    >>> atol_for(1e-6), atol_for(5e-6)
+    (1e-11, 5e-11)
+    """
+    return float(f"{rtol * ATOL_PER_RTOL_M:.6g}")
 
 
 def _position(result) -> np.ndarray:
@@ -60,22 +71,23 @@ def work_precision(case=None, methods=METHODS, rtols=RTOLS, timing=True, repeats
     from .drop.diagnostics import first_impact_peaks
     from .drop.peaks import IMPACT_WINDOW_S
     case = DropCase(t_end_s=1.0) if case is None else case
-    tight = case.replace(integrator="lawson", rtol=TIGHT_RTOL, atol_m=TIGHT_RTOL * ATOL_PER_RTOL_M)
-    ref_position = _position(simulate(tight.replace(t_end_s=ERROR_TIME_S)))
+    tight = case.replace(integrator="lawson", rtol=TIGHT_RTOL, atol_m=atol_for(TIGHT_RTOL))
+    ref_positions = [_position(simulate(tight.replace(t_end_s=te))) for te in ERROR_TIMES_S]
     ref_window = simulate(tight.replace(t_end_s=IMPACT_WINDOW_S))
     ref_peaks, ref_first = ref_window.impact_peaks(), first_impact_peaks(ref_window)
     rows = []
     for method in methods:
         for rtol in rtols:
-            c = case.replace(integrator=method, rtol=rtol, atol_m=rtol * ATOL_PER_RTOL_M)
-            err = _position(simulate(c.replace(t_end_s=ERROR_TIME_S))) - ref_position
+            c = case.replace(integrator=method, rtol=rtol, atol_m=atol_for(rtol))
+            err = max(float(np.max(np.abs(_position(simulate(c.replace(t_end_s=te))) - ref)))
+                      for te, ref in zip(ERROR_TIMES_S, ref_positions))
             window = simulate(c.replace(t_end_s=IMPACT_WINDOW_S))
             peak_err = [float(np.max(np.abs(w.impact_peaks() / ref_peaks - 1.0)))
                         for w in [window] + [simulate(c.replace(t_end_s=IMPACT_WINDOW_S, rtol=rtol * (1 + e),
-                                                                atol_m=rtol * ATOL_PER_RTOL_M))
+                                                                atol_m=atol_for(rtol)))
                                              for e in RTOL_NUDGES]]
             row = {"integrator": method, "rtol": rtol, "atol_m": c.atol_m,
-                   "state_error_um": float(np.max(np.abs(err)) * 1e6), "window_peak_err": max(peak_err),
+                   "state_error_um": err * 1e6, "window_peak_err": max(peak_err),
                    "first_impact_err": float(np.max(np.abs(first_impact_peaks(window) / ref_first - 1.0))),
                    "steps": None, "wall_s": None, "rtf": None}
             if timing:
@@ -95,7 +107,8 @@ def work_precision(case=None, methods=METHODS, rtols=RTOLS, timing=True, repeats
 def write_table(rows, path=TABLE):
     """The rows as the committed CSV, with what they are and how to regenerate them."""
     comments = ["Work-precision of the integrators on the reference drop (rotordrop.work_precision, docs/speed.md):",
-                f"state_error_um: TDB shaft position at {ERROR_TIME_S * 1e3:.0f} ms vs Lawson at rtol {TIGHT_RTOL:g};"
+                "state_error_um: largest error of the TDB shaft positions at "
+                + ", ".join(f"{te * 1e3:.0f}" for te in ERROR_TIMES_S) + f" ms vs Lawson at rtol {TIGHT_RTOL:g};"
                 " window_peak_err: 50 ms peak force, worst of rtol and rtol x (1 -+ 1e-3); steps, wall_s, rtf: 1 s drop.",
                 "Errors and steps do not depend on the machine; wall_s and rtf are one run's (median of 3).",
                 "Regenerate (from the repository root, ~20 s on 2 cores):", REGENERATE]

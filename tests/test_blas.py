@@ -41,3 +41,30 @@ def test_single_thread_blas_restores_the_thread_count():
         return n, inside, [get() for _, get in libs]
     n, inside, after = _with_threads(3, inside_and_after)
     assert n == len(libs) and inside == [1] * n and after == [3] * n
+
+
+def test_overlapping_blocks_in_threads_restore_the_count_once_the_last_closes():
+    """A block in another thread that opens first and closes first must neither unpin this one nor
+    leave the count at 1 afterwards."""
+    import threading
+    libs = _loaded_openblas()
+    if not libs:
+        pytest.skip("no OpenBLAS whose thread count can be set")
+    opened, release = threading.Event(), threading.Event()
+
+    def worker():
+        with single_thread_blas():
+            opened.set()
+            release.wait(5)
+
+    def scenario():
+        t = threading.Thread(target=worker)
+        t.start()
+        opened.wait(5)
+        with single_thread_blas():
+            release.set()
+            t.join()                                  # the worker's block closed first
+            during = [get() for _, get in libs]
+        return during, [get() for _, get in libs]
+    during, after = _with_threads(3, scenario)
+    assert during == [1] * len(libs) and after == [3] * len(libs)

@@ -91,6 +91,52 @@ def test_whirl_labels_do_not_move(phase, monkeypatch):
     assert classify(new).label == classify(old).label == ("backward_whirl", "backward_whirl")
     assert np.allclose(classify(new).whirl_speed_ratio, classify(old).whirl_speed_ratio, atol=0.01)
     assert first_impact(new)[0].peak_N == pytest.approx(first_impact(old)[0].peak_N, rel=1e-6)
-    # the whirl itself is chaotic (runs part after the first impacts): the energy budget closes
-    # as well either way, not to the digit
-    assert _residual(new) < 2 * _residual(old) + 1e-6
+    # the whirl itself is chaotic (runs part after the first impacts), and so is the residual of its
+    # energy budget (0.015-0.047 J over runs that differ at the solver tolerance): it closes to well
+    # under a thousandth of the ~250 J that friction dissipates either way
+    for r in (old, new):
+        assert _residual(r) < 1e-3 * r.energy["dissipated_friction"][-1]
+
+
+def _polished(p, args, d):
+    """The race equilibrium polished by plain Newton steps until the residual stops falling."""
+    d = np.array(d, dtype=float)
+    best = (math.inf, d.copy())
+    for _ in range(60):
+        st = kernel.contact_state(*args, p, d[0], d[1], math.nan)
+        J = np.array([[st[9] + st[13], st[10] + st[14]], [st[11] + st[14], st[12] + st[15]]])
+        d = d - np.linalg.solve(J, -np.array(st[:2]))
+        r = math.hypot(*kernel.contact_state(*args, p, d[0], d[1], math.nan)[:2])
+        if r < best[0]:
+            best = (r, d.copy())
+    return best[1]
+
+
+@pytest.mark.parametrize("clearance", [0.0, 1e-5])
+def test_newton_stops_close_to_the_solution_in_stick_slip_and_on_the_kink(clearance):
+    """Started 1 nm to 1 um from a polished solution, the fast solve (the kernel's path: stopping
+    rule ``newton_converged``, forces carried by the Jacobian) ends within 2e-12 m of it and 5e-5 N
+    of its force: on both sides of the friction law's kink, in the stick band and in slip, from
+    0.3 um to 10 um of penetration, and with a radial clearance down to balls at their onset under
+    a light load. (A rule that trusted the two-step estimate alone left up to 7e-11 m and 2e-4 N.)"""
+    p = build_model(DropCase(t_end_s=0.01, radial_clearance_m=clearance)).params
+    rs, ri, v_reg = p.shaft_radius_m, p.race_bore_radius_m, p.slip_velocity_reg_m_s
+    rng = np.random.default_rng(0)
+    errors, force_errors = [], []
+    pys = (-1.0003e-4, -1.003e-4, -1.03e-4, -1.1e-4) if clearance == 0 else (*np.linspace(-1.05002e-4, -1.0501e-4, 5), -1.06e-4, -1.1e-4)
+    for py in pys:
+        for vy in (0.0, -1.0, -3.0):
+            for slip in (v_reg * (1 - 1e-6), v_reg * (1 + 1e-6), 0.5 * v_reg, 3.0):
+                args = (0.0, py, 0.0, vy, 1885.0, (1885.0 * rs - slip) / ri, 0.3)
+                exact = kernel.race_equilibrium(*args, p, 0.0, -4e-6, True)
+                star = _polished(p, args, exact[:2])
+                f_star = kernel.contact_state(*args, p, star[0], star[1], math.nan)[2:4]
+                for scale in (1e-6, 3e-7, 1e-7, 3e-8, 1e-8, 3e-9, 1e-9):
+                    for a in rng.uniform(0, 2 * math.pi, 6):
+                        d0 = star + scale * np.array([math.cos(a), math.sin(a)])
+                        fast = kernel.race_equilibrium(*args, p, d0[0], d0[1], False)
+                        assert fast[9] != 0
+                        errors.append(math.hypot(fast[0] - star[0], fast[1] - star[1]))
+                        force_errors.append(math.hypot(fast[2] - f_star[0], fast[3] - f_star[1]))
+    assert max(errors) < 2e-12 and np.median(errors) < 1e-15
+    assert max(force_errors) < 5e-5

@@ -15,7 +15,7 @@ def table():
 def test_table_covers_every_integrator_and_tolerance(table):
     assert set(table) == {(m, r) for m in wp.METHODS for r in wp.RTOLS}
     for r in table.values():
-        assert r["atol_m"] == pytest.approx(r["rtol"] * wp.ATOL_PER_RTOL_M)
+        assert r["atol_m"] == wp.atol_for(r["rtol"]) == pytest.approx(r["rtol"] * wp.ATOL_PER_RTOL_M)
         assert r["state_error_um"] > 0 and r["steps"] > 0 and r["rtf"] > 0
 
 
@@ -25,16 +25,18 @@ def test_a_rerun_reproduces_the_committed_errors(table, integrator, rtol):
     not compared)."""
     row = wp.work_precision(methods=(integrator,), rtols=(rtol,), timing=False)[0]
     ref = table[(integrator, rtol)]
-    assert row["state_error_um"] == pytest.approx(ref["state_error_um"], rel=0.05)
-    assert row["first_impact_err"] == pytest.approx(ref["first_impact_err"], rel=0.05, abs=2e-5)
+    # a nudge of rtol by 1e-3 moves the 20 ms error by up to ~20 %: a changed engine or another
+    # machine's last bits may too, while the error of another method would not land inside 30 %
+    assert row["state_error_um"] == pytest.approx(ref["state_error_um"], rel=0.3)
+    assert row["first_impact_err"] == pytest.approx(ref["first_impact_err"], rel=0.3, abs=5e-5)
     assert row["window_peak_err"] < 0.01 and ref["window_peak_err"] < 0.01
 
 
 def test_the_reference_is_converged():
     """An independent integrator at the same tight tolerance lands on the same 20 ms state, far inside
     the smallest error the table reports: the errors are the integrators', not the reference's."""
-    case = DropCase(t_end_s=wp.ERROR_TIME_S)
-    tight = dict(rtol=wp.TIGHT_RTOL, atol_m=wp.TIGHT_RTOL * wp.ATOL_PER_RTOL_M)
+    case = DropCase(t_end_s=wp.ERROR_TIMES_S[-1])
+    tight = dict(rtol=wp.TIGHT_RTOL, atol_m=wp.atol_for(wp.TIGHT_RTOL))
     a, b = (simulate(case.replace(integrator=m, **tight)).displacement_m[-1] for m in ("lawson", "dopri5"))
     smallest = min(r["state_error_um"] for r in wp.read_table())
     assert 1e6 * np.abs(a - b).max() < 0.05 * smallest

@@ -638,10 +638,12 @@ def rocking_load(result, static_load_N, settled_after_s: float = 0.5) -> dict:
     """A journal rocking at the bottom of its race, and the contact load that rocking adds.
 
     A journal rolling in a race of clearance ``c`` is a pendulum of length ``c``: at angle
-    ``theta`` from the bottom its contact load is ``W (3 cos theta - 2 cos theta_0)``, whose time
-    mean is ``W (1 + <theta^2> / 2)`` to second order (``<theta^2> = theta_0^2 / 2`` for a
-    sinusoidal swing). How far it swings is set by the energy the bounces leave behind, which varies
-    from run to run (chaotic bouncing); the relation between swing and load does not.
+    ``theta`` from the bottom its contact load is ``W (3 cos theta - 2 cos theta_0)``. Over a
+    sinusoidal swing of amplitude ``theta_0`` (``theta_0 = sqrt(2) theta_rms``) the time mean of
+    ``cos theta`` is the Bessel function ``J0(theta_0)``, so the mean load is ``W (3 J0(theta_0) -
+    2 cos theta_0)`` = ``W (1 + theta_rms^2 / 2 - 0.146 theta_rms^4 + ...)``. How far the journal
+    swings is set by the energy the bounces leave behind, which varies from run to run (chaotic
+    bouncing); the relation between swing and load does not.
 
     ``theta`` is the orbit angle from the bottom (``psi + 90 deg``) of the shaft centre relative to
     its outer race, after ``settled_after_s``; means are time-weighted (steps are not uniform).
@@ -651,7 +653,8 @@ def rocking_load(result, static_load_N, settled_after_s: float = 0.5) -> dict:
     dict
         ``theta_rms_deg`` (2,), ``theta_centre_deg`` (2,): the mean angle (0 for a swing centred on
         the bottom), ``theta_max_deg`` (2,), ``load_excess`` (2,): mean contact force over
-        ``static_load_N`` minus 1, and ``pendulum_excess`` (2,): ``<theta^2> / 2``.
+        ``static_load_N`` minus 1, and ``pendulum_excess`` (2,): what the pendulum predicts for it,
+        ``3 J0(theta_0) - 2 cos theta_0 - 1``.
 
     Examples
     --------
@@ -664,9 +667,10 @@ def rocking_load(result, static_load_N, settled_after_s: float = 0.5) -> dict:
     >>> r = rocking_load(synthetic_result(t, orbit, load, 1885.0), [100.0, 100.0])
     >>> np.round(r["theta_rms_deg"], 2).tolist(), np.round(r["theta_centre_deg"], 6).tolist()
     ([10.61, 10.61], [0.0, 0.0])
-    >>> bool(np.allclose(r["load_excess"], r["pendulum_excess"], rtol=0.01))
+    >>> bool(np.allclose(r["load_excess"], r["pendulum_excess"], rtol=1e-3))
     True
     """
+    from scipy.special import j0
     _check_result(result)
     t = np.asarray(result.t, dtype=float)
     rel = np.asarray(result.displacement_m, dtype=float) - np.asarray(result.outer_race_m, dtype=float)
@@ -677,10 +681,12 @@ def rocking_load(result, static_load_N, settled_after_s: float = 0.5) -> dict:
     theta = np.arctan2(rel[late, :, 0], -rel[late, :, 1])          # 0 at the bottom, + towards +x
     w = np.gradient(t[late])[:, None]                               # time weights
     m2 = (theta ** 2 * w).sum(axis=0) / w.sum()
+    amplitude = np.sqrt(2.0 * m2)                                   # of a sinusoidal swing with this rms
     fc = (np.asarray(result.contact_force_N, dtype=float)[late] * w).sum(axis=0) / w.sum()
     return {"theta_rms_deg": np.degrees(np.sqrt(m2)), "theta_centre_deg": np.degrees((theta * w).sum(axis=0) / w.sum()),
             "theta_max_deg": np.degrees(np.abs(theta).max(axis=0)),
-            "load_excess": fc / np.asarray(static_load_N, dtype=float) - 1.0, "pendulum_excess": m2 / 2.0}
+            "load_excess": fc / np.asarray(static_load_N, dtype=float) - 1.0,
+            "pendulum_excess": 3.0 * j0(amplitude) - 2.0 * np.cos(amplitude) - 1.0}
 
 
 def synthetic_result(t, orbit_m, contact_force_N, rotor_speed_rad_s, **fields) -> DropResult:

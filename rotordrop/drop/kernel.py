@@ -56,8 +56,8 @@ NEWTON_LAW_MAX_ITER = 12
 # Newton stops once its step is below this: the error left is ~ step^2 / (2 penetration), under
 # 1e-12 of the force even at a 10 nm penetration, far below the integrator's tolerance
 NEWTON_STEP_TOL_M = 1e-11
-# ... or once two full steps converge quadratically (``converged_quadratically``) with an estimated
-# error below this: a 1e-5 N force error at ~1e8 N/m, far below the integrator's tolerance
+# ... or once its estimate of the error left is below this (``newton_converged``): ~4e-5 N of
+# force at the contact's ~4e8 N/m, far below the integrator's tolerance
 NEWTON_ERROR_TOL_M = 1e-13
 # the shrink factor per step below which Newton is taken to converge quadratically
 NEWTON_CONTRACTION = 0.1
@@ -187,16 +187,21 @@ def newton_converged(step, last_step, penetration):
     """Whether Newton may stop after the full step ``step`` (before evaluating its end point): the
     error left after it, ``M step^2``, is estimated below ``NEWTON_ERROR_TOL_M``.
 
-    ``M`` (half the residual's curvature over its slope) is taken from the two last full steps
-    where there are two that shrank as quadratic convergence does (``M = step / last_step^2``),
-    else from the contact law: ``F ~ delta^1.5`` gives ``M = 1 / (4 delta)`` at the penetration
-    ``delta``; ``1 / (2 delta)`` is used. The ball loads, also ``~ delta_j^1.5``, are carried by
-    deflections larger than the contact's penetration. This saves the evaluation that would only
-    confirm a step below ``NEWTON_STEP_TOL_M``.
+    ``M`` (half the residual's curvature over its slope) is bounded two ways, and both must pass:
+    from the contact law, ``F ~ delta^1.5`` gives ``M = 1 / (4 delta)`` at the penetration
+    ``delta`` (``1 / (2 delta)`` is used); and where there was a full step before, from the two
+    steps, ``M = step / last_step^2``, which needs them to shrink the way quadratic convergence
+    does (``step < NEWTON_CONTRACTION last_step``; a slower shrink, as on the kink of the friction
+    law, keeps Newton going). Ball loads near their onset and the kink can still leave more than
+    the estimate: over random starts around polished solutions the error left is ~1e-13 m
+    typically and below 2e-12 m at worst (``tests/test_race_predictor.py``), where the old rule
+    (a confirming evaluation after a step below ``NEWTON_STEP_TOL_M``) left ~1e-15 m.
     """
-    if last_step > 0.0 and step < NEWTON_CONTRACTION * last_step:
-        return step * step * step < NEWTON_ERROR_TOL_M * last_step * last_step
-    return penetration > 0.0 and step * step < 2.0 * NEWTON_ERROR_TOL_M * penetration
+    if penetration <= 0.0 or step * step >= 2.0 * NEWTON_ERROR_TOL_M * penetration:
+        return False
+    if last_step > 0.0:
+        return step < NEWTON_CONTRACTION * last_step and step * step * step < NEWTON_ERROR_TOL_M * last_step * last_step
+    return True
 
 
 def converged_state(px, py, vx, vy, w_s, w_i, p, st, dx, dy, sx, sy):
