@@ -2,9 +2,9 @@
 race spin, and its runs against a tight explicit DOPRI5 reference.
 
 Numbers behind these bounds (one run, after the Newton stopping rule): whirl case (mu_k 0.3, 1 s):
-21 455 steps at the default (rtol 5e-6, atol 5e-11 m), energy residual 0.039 J, against 62 015
-steps and 0.047 J (DOPRI5, rtol 1e-5); 0.3 s at drop phases 0, 1, 4: 7 486 / 6 622 / 7 176 steps
-against 23 029 / 20 044 / 22 508, residuals 0.039 / 0.009 / 0.012 J against 0.028 / 0.005 / 0.010 J
+21 473 steps at the default (rtol 5e-6, atol 5e-11 m), energy residual 0.031 J, against 61 753
+steps and 0.060 J (DOPRI5, rtol 1e-5); 0.3 s at drop phases 0, 1, 4: 7 482 / 6 614 / 7 182 steps
+against 23 030 / 20 044 / 22 505, residuals 0.031 / 0.007 / 0.012 J against 0.042 / 0.005 / 0.007 J
 (before it: 7 464 / 6 623 / 7 179 against 23 128 / 20 046 / 22 509, residuals 0.036 / 0.006 /
 0.014 J against 0.023 / 0.006 / 0.007 J: the whirl is chaotic at that level).
 """

@@ -2,12 +2,12 @@
 cost of the race equilibrium, not its answer: results move only at the Newton tolerance.
 
 Numbers behind these bounds (one run, 1 s drops, with Newton's stopping rule
-``kernel.newton_converged``): reference drop (DOPRI5) 3.40 -> 1.89 Newton iterations per
-right-hand-side call (both bearings), first-impact peaks 4e-9 apart, energy residual 1.889e-4 J
-both ways; whirl case (mu_k 0.3, phase 0) 4.23 -> 2.67 iterations per call, "backward_whirl" at
-both TDBs either way; the whirl's energy residual 0.043 -> 0.047 J (the whirl is chaotic: before
-the stopping rule, 0.035 -> 0.041 J, inside the 0.032-0.044 J that rtol x (1 -+ 1e-6) gave with
-the predictor off).
+``kernel.newton_converged``): reference drop (DOPRI5) 3.42 -> 1.91 Newton iterations per
+right-hand-side call (both bearings), the same first-impact peaks, energy residual 1.889e-4 J
+both ways; whirl case (mu_k 0.3, phase 0) 4.41 -> 2.67 iterations per call, "backward_whirl" at
+both TDBs either way; the whirl's energy residual 0.026 -> 0.060 J (the whirl is chaotic: before
+the stopping rule, 0.035 -> 0.041 J, and rtol x (1 -+ 1e-6) alone moved it over 0.032-0.044 J
+with the predictor off; either way it is under 3e-4 of the 246 J of friction work).
 """
 import importlib
 import math

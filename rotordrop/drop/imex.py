@@ -25,9 +25,9 @@ Fourth order with a third-order embedded estimate; the explicit tableau has no f
 stage, so a step costs five stage evaluations and one at the new state (six, like DOPRI5).
 
 Accuracy and cost against the other two (``python -m rotordrop bench``, docs/speed.md): the
-bench's 1 s whirl case takes 21 455 steps at this integrator's default (rtol 5e-6, atol 5e-11 m)
-where DOPRI5 at its default takes 62 015 and Lawson 68 567, with the same labels and an energy
-residual of 0.039 J against DOPRI5's 0.047 J; at rtol 1e-6 it needs ~32 000 (the orbit's own
+bench's 1 s whirl case takes 21 473 steps at this integrator's default (rtol 5e-6, atol 5e-11 m)
+where DOPRI5 at its default takes 61 753 and Lawson 68 389, with the same labels and an energy
+residual of 0.031 J against DOPRI5's 0.060 J; at rtol 1e-6 it needs ~32 000 (the orbit's own
 harmonics then set the step). The first impact is within 0.1 % of a tight run, but the later
 rebounds part after ~20 ms, so the 50 ms ``impact_peaks`` window is not converged at the default
 (rtol 1e-6, atol 1e-11 m brings it to 0.03 %, though 1 of 11 runs with rtol nudged by up to
