@@ -379,8 +379,9 @@ assert err_default < 0.02                    # the issue's accuracy target, on t
 # a percent. The default explicit scheme is held by the stability cap of the stiffest mode at
 # rtol ≥ 1e-5, so its steps barely change with the tolerance. The optional Lawson integrator
 # (`integrator="lawson"`) carries the modes exactly, so its error estimate sets the steps and they
-# grow as the tolerance tightens, which is why it needs the tighter default for the same accuracy
-# (`tests/test_speed.py` checks the two against each other). Over 0.25 s the peak itself moves by tens of percent between tolerances, and the
+# grow as the tolerance tightens. Its tighter default (1e-6) gives the first impact, rolling and
+# speed loss as well as DOPRI5's; for the trajectory itself it is still ~4.5x less accurate
+# ("At equal accuracy" below; `tests/test_speed.py` checks the two against each other). Over 0.25 s the peak itself moves by tens of percent between tolerances, and the
 # figure below shows why: tolerance-sized differences grow until, by ~0.04 s, two runs are
 # different trajectories. The bouncing phase is chaotic. This is a property of the physics: an
 # impact against a convex race turns a small difference in position into a larger difference
@@ -482,8 +483,9 @@ assert 1.2 < gain[0] < gain[1] < 1.8 and wp_row[("imex", 1e-7)]["steps"] > dopri
 # because its step is held by stability (37.8 µs), not by its tolerance. Lawson is as accurate at
 # rtol 1e-7, with 1.34x fewer steps than DOPRI5 (a step of either costs about the same), and within
 # 1.5x of its error at 3e-7, with 1.71x fewer. IMEX comes within 1.5x only at 1e-7, with more steps
-# than DOPRI5. So on the reference drop the gain of carrying the modes exactly is 1.3–1.7x at equal
-# accuracy, ~2x at each integrator's default. The error does not fall smoothly with the tolerance
+# than DOPRI5. So on the reference drop carrying the modes exactly saves 1.34x in steps at equal
+# accuracy (1.71x within 1.5x of DOPRI5's error) and 2.1x at each integrator's default; the bench
+# measures what that is in wall time. The error does not fall smoothly with the tolerance
 # (Lawson at 5e-6 is luckier than at 3e-6): where a step ends relative to an impact matters. The
 # first impact is a converged number for all of them (≤ 0.2 %). The 50 ms window maximum is not, for
 # the looser tolerances: one of the rebounds that end the window can overtake the first impact. The

@@ -402,7 +402,7 @@ def integrators(runs: dict, walls: dict) -> str:
 
 def work_precision(rows, defaults) -> str:
     """The committed work-precision table (``rotordrop.work_precision.read_table``): per integrator
-    and rtol the state error at 20 ms, the 50 ms window and first-impact errors, and the 1 s drop's
+    and rtol the largest position error over 12-20 ms, the 50 ms window and first-impact errors, and the 1 s drop's
     steps and real-time factor; ``defaults`` {integrator: rtol} marks each one's default.
 
     >>> row = {"integrator": "lawson", "rtol": 1e-6, "state_error_um": 0.0734, "window_peak_err": 0.0007,
@@ -416,7 +416,7 @@ def work_precision(rows, defaults) -> str:
         out.append((r["integrator"], f"{r['rtol']:.0e}{mark}", f"{r['state_error_um']:.3f}",
                     f"{100 * r['window_peak_err']:.2g} %", f"{100 * r['first_impact_err']:.2g} %",
                     "–" if r["steps"] is None else r["steps"], "–" if r["rtf"] is None else f"{r['rtf']:.1f}"))
-    return markdown_table(["integrator", "rtol", "position error at 20 ms [µm]", "50 ms peak error (nudged)",
+    return markdown_table(["integrator", "rtol", "largest position error, 12-20 ms [µm]", "50 ms peak error (nudged)",
                            "first-impact error", "steps (1 s)", "real-time factor"], out)
 
 
