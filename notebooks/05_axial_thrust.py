@@ -401,7 +401,7 @@ assert 1.1 < F_steady / paper["axial_Fc"]["value"] < 1.4
 # speed falls (Fig. 5 above). The summary row `axial_Fc` is this settled force, about 253 N.
 #
 # **Against the paper's 200 N.** The paper quotes "the axial contact force is 200 N" with Fig. 14
-# and says it equals the thrust; it reads as the settled value, and ours is 25 % higher. The
+# and says it equals the thrust; it reads as the settled value, and ours is about 27 % higher. The
 # difference is not in the dynamics — the settled force *is* the thrust — but in Eq. 23's input:
 # the paper gives no impeller geometry, ours is assumed (`data/machine.toml [thrust]`, marked
 # ASSUMPTION), and the net thrust is a small difference of kN face forces: the sensitivities above

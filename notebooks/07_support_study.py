@@ -69,7 +69,7 @@ G = GRAVITY_M_S2
 # at the reference unbalance phase, and — because the peak of a chaotic bounce depends on where it
 # starts (see below) — no support, Cs1 and Cs2 at two more unbalance phases (120° and 240°). Here
 # they run in this process (`workers=1`): on this 2-core machine a 2-process pool measured no gain
-# (8 drops: 11.1 s serial, 13.0 s on 2 workers). The same call takes any
+# (in one measurement 8 drops took 11.1 s serial and 13.0 s on 2 workers). The same call takes any
 # `concurrent.futures.Executor`: `executor=rotordrop.sweep.local_executor(4)` on a bigger machine,
 # `executor=distributed.Client(address).get_executor()` on a cluster (tested in `tests/test_sweep.py`). Finished drops are stored by content hash in `.rotordrop_cache/`, the store
 # `reproduce` uses too, so a rerun of this notebook loads instead of recomputing.
@@ -116,7 +116,8 @@ display(Markdown("| support | mean ring force, last 0.5 s [N] | weight of rotor 
                  + "\n".join(f"| {s} | {f:.1f} | {w:.1f} |" for s, f, w in balance)
                  + "".join(f"\n\n**{s}** ended early: {why}." for s, why in ended.items())))
 # the softest ring (Ks = 2.95e6 N/m: the rotor's weight alone sags it by ~53 um) cannot keep the shaft
-# off the magnetic bearings; the stiffer designs and the Table 3 ring run the full second
+# off the magnetic bearings (nor, in this drop, can the next-softest Design_2); Design_3-5 and the
+# Table 3 rings run the full second
 assert "design1" in ended and "air gap" in ended["design1"]
 assert not {"design3", "design4", "design5", "Cs1", "Cs2", "rigid"} & set(ended)
 
@@ -177,7 +178,7 @@ sag = [G * m.rotor.mass_kg / 2 / k for k in ks]
 # the softest ring lets the shaft go furthest, by more than its static sag over the stiffest
 assert y1[0] > y1[-1] + 0.5 * (sag[0] - sag[-1])
 # relative to its outer race the shaft stays close to the gap for every ring, as in Table 6
-# (of the designs that run the full second: Design_1's drop ends at the AMB gap within ~7 ms)
+# (of the designs that run the full second: Design_1's and Design_2's drops end at the AMB gap within ~7 ms)
 rel_all = np.array([[disp[f"design{i}"][1][k] for k in ("max_x_TDB1_m", "max_y_TDB1_m", "max_x_TDB2_m",
                                                          "max_y_TDB2_m")] for i in range(1, 6) if f"design{i}" not in ended])
 assert np.all((rel_all > 0.85 * gap) & (rel_all < 1.2 * gap))
@@ -282,9 +283,9 @@ display(Markdown(f"| support | ζ | Cs [N s/m] | peak Fc over {NPH} phases, TDB1
     f"{v[:, 0].mean():.0f} ({v[:, 0].min():.0f}–{v[:, 0].max():.0f}) | {v[:, 1].mean():.0f} ({v[:, 1].min():.0f}–{v[:, 1].max():.0f}) |"
     for n, v in table.items())))
 # a well-damped ring cuts the worst rebound clearly below the whole no-support range; the two metal-ring
-# dampings lower the phase-averaged peak a little (the softer series stiffness), by less than the scatter
+# dampings move the phase-averaged peak by less than the no-support drops scatter over the phases
 assert table["zeta0.3"].max() < table["no support"].min()
-assert max(table["Cs1"].mean(), table["Cs2"].mean()) < table["no support"].mean()
+assert all(abs(table[n].mean() - table["no support"].mean()) < np.ptp(table["no support"]) for n in ("Cs1", "Cs2"))
 
 # %% [markdown]
 # ## What the trend says about choosing a support
@@ -295,9 +296,10 @@ assert max(table["Cs1"].mean(), table["Cs2"].mean()) < table["no support"].mean(
 #   chosen from the allowed travel first: $W_{\mathrm{TDB}}/K_s$ plus the dynamic overshoot must stay below
 #   the AMB gap minus the TDB gap.
 # * **Damping.** At Table 5's $\zeta$ = 0.001–0.002 the ring is an undamped spring. Averaged over the three
-#   unbalance phases both rings lower the 1 s peak somewhat against no support (the softer series stiffness),
-#   but Cs1 and Cs2 are indistinguishable within the drop-to-drop scatter, so Fig. 12's ordering of the two
-#   cannot be confirmed or refuted from single drops. Real force reduction needs a damping ratio of order 0.1 or more: with $\zeta$ = 0.3 every
+#   unbalance phases the two rings change the 1 s peak by less than the drop-to-drop scatter of the
+#   unsupported drops (in these runs Cs1 a little lower, Cs2 about the same; these are full-run maxima,
+#   which move with any last-digit change of the solver), so neither a gain from the softer series
+#   stiffness nor Fig. 12's ordering of the two can be confirmed or refuted from single drops. Real force reduction needs a damping ratio of order 0.1 or more: with $\zeta$ = 0.3 every
 #   one of our three drops peaks below the lowest of the three unsupported ones. The paper's conclusion
 #   ("a higher damping support results in less contact force") holds, but for damping two orders of magnitude
 #   above what it simulated.

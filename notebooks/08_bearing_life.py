@@ -308,7 +308,7 @@ assert 1 / paper_D < 1e3                                   # the paper's reading
 # (~170 N), so ISO 281 switches to $P = 0.56F_r + YF_a$ with $Y \approx 2.3$, about 670 N, held for
 # hundreds of revolutions. Without the axial load, TDB1's damage would be more than ten times
 # smaller (the ratio is printed above). The
-# 16 kN axial first impact (notebook 05) sets TDB1's peak P of 16.4 kN, but it hits a race at rest
+# 16 kN axial first impact (notebook 05) sets TDB1's peak P of 16.5 kN, but it hits a race at rest
 # and adds almost nothing.
 #
 # ## Sensitivity to friction and support
@@ -356,17 +356,18 @@ for mu in mus:
     assert max(D1) / min(D1) < 1.15                                  # TDB1: the support hardly matters
 
 # %% [markdown]
-# * **Friction.** At TDB1 more friction means more damage, on every mounting (about +30 % from
-#   $\mu_k$ = 0.05 to 0.1 and +35 % to 0.2): the race spins up faster and makes more revolutions
-#   under the axial load. TDB2's damage, from the radial load only, is tens of times smaller and not
-#   monotonic in $\mu$ — it follows the detail of the bouncing, which is chaotic (notebook 06), so we
-#   claim nothing about its trend.
-# * **Support.** The Cs1 and Cs2 supports lower the radial impact peaks somewhat (1.3–1.9 kN against
-#   1.6–2.3 kN), but TDB1's damage changes by well under 15 % (asserted above), because it is carried by the steady
-#   thrust, which no radial support changes.
+# * **Friction.** At TDB1 more friction means more damage, on every mounting (about +30 % for each
+#   doubling of $\mu_k$, 27–34 % in these runs): the race spins up faster and makes more revolutions
+#   under the axial load. TDB2's damage, from the radial load only, is a few to tens of times
+#   smaller; it follows the detail of the bouncing, which is chaotic (notebook 06: a change at the
+#   solver's last digits moves it), so we claim nothing about its trend.
+# * **Support.** The Cs1 and Cs2 supports lower the radial impact peaks somewhat in these runs (about
+#   1.2–2.0 kN against 1.8–2.3 kN; full-run maxima, which scatter from drop to drop), but TDB1's damage
+#   changes by well under 15 % (asserted above), because it is carried by the steady thrust, which no
+#   radial support changes.
 #
 # In every case one drop costs less than $10^{-7}$ of the L10 life (at TDB1 about $10^{-8}$, at TDB2
-# $10^{-10}$–$10^{-9}$): $10^7$ drops and more. The
+# about $10^{-10}$): $10^7$ drops and more. The
 # fatigue life in *drops* is not what limits a touchdown bearing; the impact itself is (indentation,
 # cage and ball damage, heat from the spin-up friction), and the rating life does not describe it.
 #

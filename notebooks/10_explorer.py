@@ -80,9 +80,9 @@ plt.show()
 # bounces or whirls. *Export* writes the case file, the figure and the result. The *integrator*
 # menu picks how the equations are stepped (`DropCase.integrator`, chapter 06 section 4): the
 # study's explicit "dopri5", "lawson" (the rotor's modes carried exactly; the integration of a 1 s
-# bounce 2.0× faster in the bench) or "imex" (also the races' stick band implicit; a 1 s whirl 2.9×
-# faster, with the same whirl statistics: chapter 11). The whirl presets choose "imex": a new 1 s
-# whirl, drop and figure together, took 0.7 s here against 1.3 s with "dopri5".
+# bounce ~1.7× faster in the bench, at its own default tolerance) or "imex" (also the races' stick
+# band implicit; a 1 s whirl ~2.5× faster, with whirl statistics that agree within sampling error:
+# chapter 11; `docs/speed.md` has the numbers). The whirl presets choose "imex".
 #
 # Things to try: choose *paper: Design_1* (the thinnest ring) and compare it with *paper: no support*;
 # set *support* to *custom* with a 0.30 mm ring and read why it is refused; choose a whirl preset and
