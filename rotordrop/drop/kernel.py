@@ -193,9 +193,10 @@ def newton_converged(step, last_step, penetration):
     steps, ``M = step / last_step^2``, which needs them to shrink the way quadratic convergence
     does (``step < NEWTON_CONTRACTION last_step``; a slower shrink, as on the kink of the friction
     law, keeps Newton going). Ball loads near their onset and the kink can still leave more than
-    the estimate: over random starts around polished solutions the error left is ~1e-13 m
-    typically and below 2e-12 m at worst (``tests/test_race_predictor.py``), where the old rule
-    (a confirming evaluation after a step below ``NEWTON_STEP_TOL_M``) left ~1e-15 m.
+    the estimate: over random starts around polished solutions the error left is ~1e-17 m
+    typically, 5e-14 m in 99 % of them and 9e-13 m at worst (``tests/test_race_predictor.py``
+    asserts < 2e-12 m), where the old rule (a confirming evaluation after a step below
+    ``NEWTON_STEP_TOL_M``) left ~1e-15 m.
     """
     if penetration <= 0.0 or step * step >= 2.0 * NEWTON_ERROR_TOL_M * penetration:
         return False
