@@ -33,8 +33,8 @@ from rotordrop import load_paper_results, plots, work_precision
 from rotordrop.book import save_figure
 from rotordrop.drop import DropCase, classify, simulate, simulate_each, simulate_timed
 from rotordrop.drop.case import DEFAULT_RTOL
-from rotordrop.drop.diagnostics import (first_impact, first_impact_peaks, impact_peak_error, per_tdb,
-                                        rocking_load, rolling_time, speed_loss, whirl_history)
+from rotordrop.drop.diagnostics import (first_impact, first_impact_error, first_impact_peaks, impact_peak_error,
+                                        per_tdb, rocking_load, rolling_time, speed_loss, whirl_history)
 from rotordrop.drop.energy import budget_residual, budget_terms, spin_exchange
 from rotordrop.drop.estimates import (fall_energy, force_requirement, impact_force_estimate, method_scales,
                                       series_spring, touchdown_time, unbalance_force)
@@ -428,7 +428,7 @@ display(Markdown(tables.integrators(whirl_runs, whirl_wall)))
 tight_int = int_runs["dopri5, rtol 1e-7 (tight)"]
 for name in ("dopri5", "lawson", "imex"):
     r = int_runs[name]
-    assert np.all(np.abs(first_impact_peaks(r) / first_impact_peaks(tight_int) - 1) < 0.01), name
+    assert first_impact_error(r, tight_int) < 0.01, name
     assert abs(speed_loss(r).loss_rad_s / speed_loss(tight_int).loss_rad_s - 1) < 0.01, name
     assert np.all(np.abs(np.subtract(rolling_time(r), rolling_time(tight_int))) < 0.03), name
     assert classify(whirl_runs[name]).label == ("backward_whirl", "backward_whirl"), name
@@ -499,7 +499,7 @@ mode_runs, mode_wall = simulate_each({n: DropCase(t_end_s=T_CONV, n_modes=n) for
 display(Markdown(tables.mode_count(mode_runs, mode_wall, ff, n_default, T_CONV)))
 assert classify(mode_runs[2]).label == ("backward_whirl", "backward_whirl")     # the rigid rotor whirls
 assert set(classify(mode_runs[n_default]).label) <= {"bouncing", "rolling"}      # the flexible one does not
-assert np.all(np.abs(first_impact_peaks(mode_runs[n_default]) / first_impact_peaks(mode_runs[10]) - 1) < 0.04)
+assert first_impact_error(mode_runs[n_default], mode_runs[10]) < 0.04
 max_y_10 = per_tdb(mode_runs[10].peaks(), "max_y_{}_m")
 assert all(np.all(np.abs(per_tdb(r.peaks(), "max_y_{}_m") - max_y_10) < 3e-6) for n, r in mode_runs.items() if n >= 6)
 
@@ -548,7 +548,7 @@ vreg_runs, vreg_wall = simulate_each({v: DropCase(t_end_s=T_FR, slip_velocity_re
 display(Markdown(tables.friction_band(vreg_runs, vreg_wall, R_s, R_i, T_FR)))
 v_ref = vreg_runs[0.003]
 for r in vreg_runs.values():
-    assert np.all(np.abs(first_impact_peaks(r) / first_impact_peaks(v_ref) - 1) < 0.01)
+    assert first_impact_error(r, v_ref) < 0.01
     assert np.allclose(r.race_speed_rad_s[-1] * R_i, r.rotor_speed_rad_s[-1] * R_s, rtol=2e-3)
     assert abs(r.rotor_speed_rad_s[-1] / v_ref.rotor_speed_rad_s[-1] - 1) < 1e-4
 

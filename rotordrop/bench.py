@@ -51,47 +51,35 @@ import time
 
 import numpy as np
 
-
-def _interleaved(cases: dict, repeats: int) -> tuple:
-    """Median integration wall time per named case, repeats interleaved (A B A B ...)."""
-    from .drop import simulate
-    walls = {name: [] for name in cases}
-    results = {}
-    for _ in range(repeats):
-        for name, c in cases.items():
-            results[name] = simulate(c)
-            walls[name].append(results[name].stats["wall_s"])
-    return {name: statistics.median(w) for name, w in walls.items()}, results
+from . import work_precision
+from .drop.simulate import simulate_interleaved
 
 
 #: the integrators the bench sets side by side (``DropCase.integrator``)
 METHODS = ("lawson", "dopri5", "imex")
 
 
-#: relative changes of rtol for ``peak_force_rel_err_vs_tight_rtol_nudged``
-RTOL_NUDGES = (-1e-3, 1e-3)
+#: relative changes of rtol for ``peak_force_rel_err_vs_tight_rtol_nudged`` (the work-precision study's)
+RTOL_NUDGES = work_precision.RTOL_NUDGES
 
 
 def compare_methods(case, repeats=3) -> dict:
     """Every integrator of ``METHODS`` on ``case`` (same run, interleaved repeats)."""
     from .drop import simulate
-    from .drop.diagnostics import first_impact_peaks, impact_peak_error
+    from .drop.diagnostics import first_impact_error, impact_peak_error
     from .drop.energy import budget_residual
     cases = {name: case.replace(integrator=name) for name in METHODS}
     for c in cases.values():
         simulate(dataclasses.replace(c, t_end_s=1e-3))        # compile / load the numba cache
-    walls, results = _interleaved(cases, repeats)
+    walls, results = simulate_interleaved(cases, repeats)
     tights = {name: simulate(dataclasses.replace(c, rtol=c.rtol / 100, atol_m=c.atol_m / 100))
               for name, c in cases.items()}
-    ref_peaks = tights["dopri5"].impact_peaks()
-    ref_first = first_impact_peaks(tights["dopri5"])
     out = {}
     for name, res in results.items():
         st = res.stats
         peaks = res.impact_peaks()
         # the 50 ms window ends in rebounds that part between runs: how far does a nudge of rtol move it?
-        nudged = [simulate(dataclasses.replace(cases[name], rtol=cases[name].rtol * (1 + e))).impact_peaks()
-                  for e in RTOL_NUDGES]
+        nudged = [simulate(dataclasses.replace(cases[name], rtol=cases[name].rtol * (1 + e))) for e in RTOL_NUDGES]
         out[name] = {
             "rtol": cases[name].rtol, "steps": st["steps"], "rejected_steps": st["rejected"],
             "rhs_calls": st["rhs_calls"], "newton_iterations_per_rhs_call": st["newton_iterations"] / st["rhs_calls"],
@@ -100,8 +88,8 @@ def compare_methods(case, repeats=3) -> dict:
             "impact_peak_Fc_N": peaks.tolist(),
             "peak_force_rel_err_vs_tight": impact_peak_error(res, tights[name]),
             "peak_force_rel_err_vs_tight_dopri5": impact_peak_error(res, tights["dopri5"]),
-            "peak_force_rel_err_vs_tight_rtol_nudged": float(max(np.max(np.abs(q / ref_peaks - 1.0)) for q in nudged)),
-            "first_impact_rel_err_vs_tight_dopri5": float(np.max(np.abs(first_impact_peaks(res) / ref_first - 1.0))),
+            "peak_force_rel_err_vs_tight_rtol_nudged": max(impact_peak_error(q, tights["dopri5"]) for q in nudged),
+            "first_impact_rel_err_vs_tight_dopri5": first_impact_error(res, tights["dopri5"]),
             "energy_residual_J": budget_residual(res.energy), "tight_steps": tights[name].stats["steps"],
         }
     return ({"methods": out, "speedup_vs_dopri5": walls["dopri5"] / walls["lawson"],
@@ -113,12 +101,11 @@ def equal_accuracy_speed(case, repeats=3, table=None) -> dict:
     """DOPRI5 at its default against Lawson and IMEX at the tolerance where they are as accurate.
 
     ``rotordrop.work_precision``'s committed table gives, per integrator, the loosest rtol whose
-    20 ms position error is no larger than DOPRI5's at its default (``work_precision.rtol_for``);
+    12-20 ms position error is no larger than DOPRI5's at its default (``work_precision.rtol_for``);
     the three are then timed on ``case``, repeats interleaved. ``speedup_vs_dopri5_equal_accuracy``
     is DOPRI5's median wall over Lawson's, ``imex_...`` the same for IMEX (None where no rtol of
     the table is that accurate).
     """
-    from . import work_precision
     from .drop.case import DEFAULT_ATOL_M, DEFAULT_RTOL
     rows = work_precision.read_table() if table is None else table
     ref = next(r for r in rows if r["integrator"] == "dopri5" and r["rtol"] == DEFAULT_RTOL["dopri5"])
@@ -126,7 +113,7 @@ def equal_accuracy_speed(case, repeats=3, table=None) -> dict:
     cases = {"dopri5": case.replace(integrator="dopri5", rtol=DEFAULT_RTOL["dopri5"], atol_m=DEFAULT_ATOL_M["dopri5"])}
     cases.update({m: case.replace(integrator=m, rtol=r, atol_m=work_precision.atol_for(r))
                   for m, r in rtols.items() if r is not None})
-    walls, results = _interleaved(cases, repeats)
+    walls, results = simulate_interleaved(cases, repeats)
     out = {"equal_accuracy_rtol": rtols,
            "equal_accuracy_steps": {m: results[m].stats["steps"] for m in cases}}
     for m, key in (("lawson", "speedup_vs_dopri5_equal_accuracy"), ("imex", "imex_speedup_vs_dopri5_equal_accuracy")):
@@ -195,6 +182,7 @@ def race_predictor_speed(case, repeats=3) -> dict:
     import importlib
 
     from .drop import classify
+    from .drop.diagnostics import impact_peak_error
     from .drop.energy import budget_residual
     sim = importlib.import_module("rotordrop.drop.simulate")
     cases = {"reference": case, "whirl": case.replace(mu_kinetic=0.3, drop_phase_rad=0.0)}
@@ -219,7 +207,7 @@ def race_predictor_speed(case, repeats=3) -> dict:
                "newton_iterations_per_rhs_call_on": new.stats["newton_iterations"] / new.stats["rhs_calls"],
                "wall_s_off": w_old, "wall_s_on": w_new, "speedup": w_old / w_new,
                "steps_off": old.stats["steps"], "steps_on": new.stats["steps"],
-               "impact_peak_rel_change": float(np.max(np.abs(new.impact_peaks() / old.impact_peaks() - 1.0))),
+               "impact_peak_rel_change": impact_peak_error(new, old),
                "energy_residual_J_off": budget_residual(old.energy), "energy_residual_J_on": budget_residual(new.energy)}
         if name == "whirl":
             row["label_off"], row["label_on"] = list(classify(old).label), list(classify(new).label)
@@ -299,9 +287,9 @@ def run_bench(t_end_s=1.0, repeats=3, baseline_window_s=0.012, machine=None) -> 
     pk = res.peaks()
     pt = tight.peaks()
     err_full = max(abs(pk[f"peak_Fc_TDB{b}_N"] / pt[f"peak_Fc_TDB{b}_N"] - 1.0) for b in (1, 2))
-    err = float(np.max(np.abs(res.impact_peaks() / tight.impact_peaks() - 1.0)))
+    err = methods["methods"][case.integrator]["peak_force_rel_err_vs_tight"]
     window = dataclasses.replace(case, t_end_s=baseline_window_s)
-    kwall = _interleaved({"window": window}, repeats)[0]["window"]
+    kwall = simulate_interleaved({"window": window}, repeats)[0]["window"]
     bwall, bsteps = baseline_solve_ivp(window)
     cost = where_the_time_goes(case, repeats)
     whirl = whirl_speed(case, repeats)
@@ -341,7 +329,7 @@ def whirl_speed(case, repeats) -> dict:
     from .drop.energy import budget_residual
     whirl = case.replace(mu_kinetic=0.3, drop_phase_rad=0.0)
     cases = {name: whirl.replace(integrator=name) for name in METHODS}
-    walls, results = _interleaved(cases, repeats)
+    walls, results = simulate_interleaved(cases, repeats)
     res = results[whirl.integrator]
     out = {"whirl_real_time_factor": whirl.t_end_s / walls[whirl.integrator], "whirl_wall_s": walls[whirl.integrator],
            "whirl_steps": res.stats["steps"], "whirl_label": list(classify(res).label),

@@ -51,7 +51,7 @@ import numpy as np
 from .validation import check_real
 
 __all__ = ["penetration", "normal_force", "normal_force_derivative", "friction_coefficient",
-           "friction_coefficient_slope", "friction_law", "stick_band_rate", "slip_velocity", "contact_force", "check_contact", "normal_force_curve",
+           "friction_coefficient_slope", "stick_band_rate", "slip_velocity", "contact_force", "check_contact", "normal_force_curve",
            "friction_curve", "hertz_line_penetration", "hertz_line_contact_force"]
 
 
@@ -131,21 +131,6 @@ def friction_coefficient_slope(v_slip, mu_kinetic, mu_static, v_reg):
     if a <= v_reg:
         return mu_static / v_reg
     return -(mu_static - mu_kinetic) / v_reg * math.exp(-(a - v_reg) / v_reg)
-
-
-def friction_law(v_slip, mu_kinetic, mu_static, v_reg):
-    """``(friction_coefficient, friction_coefficient_slope)`` at ``v_slip`` with one exponential,
-    for the kernel's Newton solve, which needs both at every iterate.
-
-    >>> friction_law(0.08, 0.1, 0.15, 0.05) == (friction_coefficient(0.08, 0.1, 0.15, 0.05),
-    ...                                         friction_coefficient_slope(0.08, 0.1, 0.15, 0.05))
-    True
-    """
-    a = abs(v_slip)
-    if a <= v_reg:
-        return mu_static * v_slip / v_reg, mu_static / v_reg
-    e = math.exp(-(a - v_reg) / v_reg)
-    return math.copysign(mu_kinetic + (mu_static - mu_kinetic) * e, v_slip), -(mu_static - mu_kinetic) / v_reg * e
 
 
 def stick_band_rate(normal_force_N, mu_slope, race_radius, race_inertia):

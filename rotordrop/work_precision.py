@@ -23,7 +23,6 @@ Regenerate the committed table ``data/tables/work_precision.csv`` (~20 s on 2 co
 from __future__ import annotations
 
 import argparse
-import statistics
 import sys
 
 import numpy as np
@@ -41,6 +40,7 @@ ATOL_PER_RTOL_M = 1e-5
 ERROR_TIMES_S = (0.012, 0.014, 0.016, 0.018, 0.020)
 #: the reference of every error: Lawson at this rtol (the modes exact, the step set by accuracy alone)
 TIGHT_RTOL = 1e-9
+#: relative changes of rtol for ``window_peak_err`` (and the bench's nudged error)
 RTOL_NUDGES = (-1e-3, 1e-3)
 TABLE = DATA_DIR / "tables" / "work_precision.csv"
 COLUMNS = ("integrator", "rtol", "atol_m", "state_error_um", "window_peak_err", "first_impact_err", "steps",
@@ -68,13 +68,13 @@ def work_precision(case=None, methods=METHODS, rtols=RTOLS, timing=True, repeats
     ``timing=False`` leaves out the 1 s runs (``steps``, ``wall_s``, ``rtf`` are then None).
     """
     from .drop import DropCase, simulate
-    from .drop.diagnostics import first_impact_peaks
+    from .drop.simulate import simulate_interleaved
+    from .drop.diagnostics import first_impact_error, impact_peak_error
     from .drop.peaks import IMPACT_WINDOW_S
     case = DropCase(t_end_s=1.0) if case is None else case
     tight = case.replace(integrator="lawson", rtol=TIGHT_RTOL, atol_m=atol_for(TIGHT_RTOL))
     ref_positions = [_position(simulate(tight.replace(t_end_s=te))) for te in ERROR_TIMES_S]
     ref_window = simulate(tight.replace(t_end_s=IMPACT_WINDOW_S))
-    ref_peaks, ref_first = ref_window.impact_peaks(), first_impact_peaks(ref_window)
     rows = []
     for method in methods:
         for rtol in rtols:
@@ -82,22 +82,17 @@ def work_precision(case=None, methods=METHODS, rtols=RTOLS, timing=True, repeats
             err = max(float(np.max(np.abs(_position(simulate(c.replace(t_end_s=te))) - ref)))
                       for te, ref in zip(ERROR_TIMES_S, ref_positions))
             window = simulate(c.replace(t_end_s=IMPACT_WINDOW_S))
-            peak_err = [float(np.max(np.abs(w.impact_peaks() / ref_peaks - 1.0)))
-                        for w in [window] + [simulate(c.replace(t_end_s=IMPACT_WINDOW_S, rtol=rtol * (1 + e),
-                                                                atol_m=atol_for(rtol)))
-                                             for e in RTOL_NUDGES]]
+            nudged = [simulate(c.replace(t_end_s=IMPACT_WINDOW_S, rtol=rtol * (1 + e))) for e in RTOL_NUDGES]
+            peak_err = [impact_peak_error(w, ref_window) for w in [window, *nudged]]
             row = {"integrator": method, "rtol": rtol, "atol_m": c.atol_m,
                    "state_error_um": err * 1e6, "window_peak_err": max(peak_err),
-                   "first_impact_err": float(np.max(np.abs(first_impact_peaks(window) / ref_first - 1.0))),
+                   "first_impact_err": first_impact_error(window, ref_window),
                    "steps": None, "wall_s": None, "rtf": None}
             if timing:
                 simulate(c.replace(t_end_s=1e-3))          # compile / load the numba cache
-                walls = []
-                for _ in range(repeats):
-                    res = simulate(c)
-                    walls.append(res.stats["wall_s"])
-                wall = statistics.median(walls)
-                row.update(steps=int(res.stats["steps"]), wall_s=wall, rtf=c.t_end_s / wall)
+                walls, results = simulate_interleaved({"run": c}, repeats)
+                row.update(steps=int(results["run"].stats["steps"]), wall_s=walls["run"],
+                           rtf=c.t_end_s / walls["run"])
             rows.append(row)
             if progress:
                 progress(row)

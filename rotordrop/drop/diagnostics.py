@@ -43,7 +43,7 @@ __all__ = ["LABELS", "WHIRL_RATIO_MIN", "WHIRL_REVOLUTIONS_MIN", "WHIRL_CONTACT_
            "SpeedLoss", "classify", "whirl_indicators", "impact_peak", "contact_events",
            "first_impact", "rolling_time", "speed_loss", "summary_row", "synthetic_result",
            "smoothed_impact_peak", "RING_SMOOTHING_S", "whirl_history", "per_tdb", "first_impact_peaks",
-           "impact_peak_error", "surface_speed_ratio", "race_catch_up_time", "race_offset_rate",
+           "impact_peak_error", "first_impact_error", "surface_speed_ratio", "race_catch_up_time", "race_offset_rate",
            "time_force_exceeds", "rocking_load"]
 
 LABELS = ("no_contact", "bouncing", "rolling", "forward_whirl", "backward_whirl")
@@ -433,6 +433,19 @@ def impact_peak_error(result, reference, window_s: float = IMPACT_WINDOW_S) -> f
     """
     ours, tight = impact_peak(result, window_s), impact_peak(reference, window_s)
     return float(np.max(np.abs(ours / tight - 1)))
+
+
+def first_impact_error(result, reference) -> float:
+    """Largest relative difference over both TDBs between the first-impact peaks
+    (:func:`first_impact_peaks`) of ``result`` and of ``reference`` (a tighter run).
+
+    >>> t = np.arange(8) * 1e-3
+    >>> f = np.column_stack([[0, 0, 4, 8, 4, 0, 9, 0.0], [0, 0, 5, 10, 5, 0, 0, 0.0]])
+    >>> r = synthetic_result(t, np.zeros((8, 2)), f, 0.0)
+    >>> round(first_impact_error(r, synthetic_result(t, np.zeros((8, 2)), 1.01 * f, 0.0)), 6)
+    0.009901
+    """
+    return float(np.max(np.abs(first_impact_peaks(result) / first_impact_peaks(reference) - 1.0)))
 
 
 def surface_speed_ratio(result, shaft_radius_m: float, race_radius_m: float) -> np.ndarray:

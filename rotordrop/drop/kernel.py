@@ -43,7 +43,6 @@ normal_force = _jit(contact.normal_force)
 normal_force_derivative = _jit(contact.normal_force_derivative)
 friction_coefficient = _jit(contact.friction_coefficient)
 friction_coefficient_slope = _jit(contact.friction_coefficient_slope)
-friction_law = _jit(contact.friction_law)
 slip_velocity = _jit(contact.slip_velocity)
 ball_set_state = _jit(bearing.ball_set_state)
 axial_contact_force = _jit(thrust.axial_contact_force)
@@ -92,10 +91,7 @@ def contact_state(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, mu_fixed):
     dfn = normal_force_derivative(pen, p.E_Pa, p.contact_length_m, gap)
     vs = slip_velocity(nx, ny, vx, vy, w_s, w_i, rs, ri)
     law = math.isnan(mu_fixed)
-    if law:
-        mu, mu_slope = friction_law(vs, p.mu_kinetic, p.mu_static, p.slip_velocity_reg_m_s)
-    else:
-        mu, mu_slope = mu_fixed, 0.0
+    mu = friction_coefficient(vs, p.mu_kinetic, p.mu_static, p.slip_velocity_reg_m_s) if law else mu_fixed
     fx = fn * (nx - mu * ny)
     fy = fn * (ny + mu * nx)
     bx, by, kxx, kxy, kyy, qmax, gqx, gqy = ball_set_state(dx, dy, cage, p.n_balls, p.ball_constant_k_rb,
@@ -116,7 +112,7 @@ def contact_state(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, mu_fixed):
     a22 = b22 + mu * b12
     if law:
         # + fn t (dmu/dv) (dv/dc): v = r . n + const with r = (vy, -vx), dn/dc = (I - n n^T) / rc
-        slope = fn * mu_slope / rc
+        slope = fn * friction_coefficient_slope(vs, p.mu_kinetic, p.mu_static, p.slip_velocity_reg_m_s) / rc
         rt = vy * nx - vx * ny
         gx, gy = slope * (vy - rt * nx), slope * (-vx - rt * ny)
         a11 -= ny * gx

@@ -11,10 +11,12 @@ static limit is flagged in ``DropResult.events`` and the drop goes on. A numeric
 from __future__ import annotations
 
 import platform
+import statistics
 import time
 
 import numpy as np
 
+from ..blas import single_thread_blas
 from .case import DropCase
 from .energy import energy_budget
 from .layout import (A_DX, A_DY, A_FN, A_FT, A_FZ, A_PEN, A_QMAX, A_THRUST, A_VSLIP, AUX_PER_BEARING,
@@ -79,7 +81,6 @@ def simulate(case: DropCase | None = None, progress: bool = False, chunks: int =
         single piece keeps a run independent of ``t_end_s`` up to its last step; the progress
         bar follows the buffer flushes.
     """
-    from ..blas import single_thread_blas
     case = DropCase() if case is None else case
     with single_thread_blas():           # the same bits on any core count, and no BLAS thread spinning beside the kernel
         model = build_model(case)
@@ -235,3 +236,21 @@ def simulate_each(cases: dict, **kw) -> tuple:
     for key, case in cases.items():
         results[key], wall[key] = simulate_timed(case, **kw)
     return results, wall
+
+
+def simulate_interleaved(cases: dict, repeats: int) -> tuple:
+    """Run every ``DropCase`` of ``cases`` ({key: case}) ``repeats`` times, interleaved (A B A B ...),
+    for timing on a noisy machine: ``({key: median integration wall [s]}, {key: last DropResult})``
+    (the integration alone, ``DropResult.stats["wall_s"]``: model assembly excluded).
+
+    >>> walls, runs = simulate_interleaved({"short": DropCase(t_end_s=1e-3)}, 3)
+    >>> list(walls) == list(runs) == ["short"], walls["short"] > 0
+    (True, True)
+    """
+    walls = {key: [] for key in cases}
+    results = {}
+    for _ in range(repeats):
+        for key, case in cases.items():
+            results[key] = simulate(case)
+            walls[key].append(results[key].stats["wall_s"])
+    return {key: statistics.median(w) for key, w in walls.items()}, results
