@@ -454,10 +454,10 @@ assert budget_residual(whirl_runs["imex"].energy) < 1e-3 * whirl_runs["imex"].en
 #
 # **At equal accuracy.** Each integrator above runs at its own default tolerance, so the table does
 # not say what each one costs for the *same* accuracy. `rotordrop.work_precision` asks that: all
-# three at six tolerances, with the largest error of the shaft position at both TDBs at 12, 14, 16,
+# three at nine tolerances, from rtol 1e-3 (far looser than any default) to 1e-7, with the largest error of the shaft position at both TDBs at 12, 14, 16,
 # 18 and 20 ms (after the first impact and through two rebounds, before the bouncing amplifies
 # errors much) against a Lawson run at rtol 1e-9, which DOPRI5 at 1e-9 reproduces to 0.0002 µm. The table is committed
-# (`data/tables/work_precision.csv`; the command that regenerates it, ~20 s, is in its header);
+# (`data/tables/work_precision.csv`; the command that regenerates it, ~30 s, is in its header);
 # its real-time factors are from one run, the errors and steps are not machine-dependent.
 
 # %%
@@ -487,9 +487,51 @@ assert 1.2 < gain[0] < gain[1] < 1.8 and wp_row[("imex", 1e-7)]["steps"] > dopri
 # accuracy (1.71x within 1.5x of DOPRI5's error) and 2.1x at each integrator's default; the bench
 # measures what that is in wall time. The error does not fall smoothly with the tolerance
 # (Lawson at 5e-6 is luckier than at 3e-6): where a step ends relative to an impact matters. The
-# first impact is a converged number for all of them (≤ 0.2 %). The 50 ms window maximum is not, for
+# first impact is a converged number for all of them down to rtol 1e-5 (≤ 0.2 %). The 50 ms window maximum is not, for
 # the looser tolerances: one of the rebounds that end the window can overtake the first impact. The
 # table's window column is the worst of three runs with rtol nudged by one part in a thousand.
+#
+# **What a larger speed-up would cost.** The work-precision diagram sets every row of the table as
+# error against steps (the tolerance falls from left to right; an open marker is a row whose 50 ms
+# peak is off by more than 1 %).
+
+# %%
+fig, ax = plt.subplots(figsize=(7, 4.5))
+plots.work_precision(wp, DEFAULT_RTOL, ax=ax)
+save_figure(fig, "fig06_work_precision.png")
+
+# %%
+spread = {m: work_precision.step_exponent(wp, m, (1e-7, 3e-7, 1e-6, 3e-6, 5e-6, 1e-5)) for m in work_precision.METHODS}
+loose = work_precision.step_exponent(wp, "lawson", (1e-4, 1e-3))
+display(Markdown("steps ~ rtol^-x between 1e-7 and 1e-5: x = " + ", ".join(f"{x:.2f} ({m})" for m, x in spread.items())
+                 + f"; Lawson between 1e-4 and 1e-3: x = {loose:.2f}"))
+assert 0.15 < spread["lawson"] < 0.25 and abs(spread["dopri5"]) < 0.05 and loose < 0.1
+# the cheapest row that keeps the first impact and the 50 ms window within 1 %, and what it saves
+best = work_precision.fastest_within(wp, max_window_peak_err=0.01, max_first_impact_err=0.01)
+assert (best["integrator"], best["rtol"]) == ("lawson", 5e-6) and 2.5 < dopri5_steps / best["steps"] < 3.0
+assert wp_row[("lawson", 3e-6)]["window_peak_err"] > 0.1           # a luckier row than its tighter neighbour
+# every row with 4x fewer steps than DOPRI5's default misses the 1 % window, by 8 % or more
+fewer4 = [r for r in wp if r["steps"] * 4 <= dopri5_steps]
+assert fewer4 and all(r["window_peak_err"] > 0.07 for r in fewer4)
+assert wp_row[("imex", 1e-3)]["ended_s"] < 0.1                      # a spurious end at the magnetic bearing's gap
+
+# %% [markdown]
+# Two things set the shape of the diagram. Lawson's step count grows as rtol^-0.19 between 1e-5 and
+# 1e-7, close to the 1/5 of a fifth-order method whose step is set by its error estimate: in that
+# range accuracy, not stability, holds the step. Beyond 1e-4 the curve flattens (x ≈ 0.07): at
+# 1e-3 the mean step, 1 s / 4 651 steps = 0.21 ms, is at the explicit limit that the race spin's
+# stick band sets while rolling (3.3 / lambda for lambda ≈ 0.6-1.5e4 1/s, `rotordrop.drop.stiffness`). DOPRI5's count hardly moves at all: its step sits at the stability cap of the
+# stiffest kept mode, which makes its default the most accurate row of the three defaults.
+#
+# So how much can a change of integrator save on this drop? The cheapest row that keeps both the
+# first impact and the 50 ms window within 1 % is Lawson at rtol 5e-6, with 2.9x fewer steps than
+# DOPRI5's default, and it passes by luck: at 3e-6 a rebound at the end of the window is 34 % off.
+# From 1e-6 down every row passes (2.1x fewer steps at 1e-6). Four times fewer steps takes rtol 3e-5 or looser,
+# where a rebound of the window is 8-47 % off and the 20 ms positions are 0.3-41 µm off; at rtol
+# 1e-3 the IMEX run even ends at 93 ms, with the shaft at the magnetic bearing's air gap, where the
+# tight run rolls on. The step that accuracy needs is set by the physics that must be resolved, and a
+# step of any of the three costs about the same, so on this drop an integrator alone cannot make
+# the 1 s run four times cheaper at the accuracy of the impact peaks.
 
 # %% [markdown]
 # ### Mode count

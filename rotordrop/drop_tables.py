@@ -403,7 +403,7 @@ def integrators(runs: dict, walls: dict) -> str:
 def work_precision(rows, defaults) -> str:
     """The committed work-precision table (``rotordrop.work_precision.read_table``): per integrator
     and rtol the largest position error over 12-20 ms, the 50 ms window and first-impact errors, and the 1 s drop's
-    steps and real-time factor; ``defaults`` {integrator: rtol} marks each one's default.
+    steps (and when it ended, if early) and real-time factor; ``defaults`` {integrator: rtol} marks each one's default.
 
     >>> row = {"integrator": "lawson", "rtol": 1e-6, "state_error_um": 0.0734, "window_peak_err": 0.0007,
     ...        "first_impact_err": 0.0006, "steps": 12435, "rtf": 9.1}
@@ -415,9 +415,21 @@ def work_precision(rows, defaults) -> str:
         mark = " (default)" if defaults.get(r["integrator"]) == r["rtol"] else ""
         out.append((r["integrator"], f"{r['rtol']:.0e}{mark}", f"{r['state_error_um']:.3f}",
                     f"{100 * r['window_peak_err']:.2g} %", f"{100 * r['first_impact_err']:.2g} %",
-                    "–" if r["steps"] is None else r["steps"], "–" if r["rtf"] is None else f"{r['rtf']:.1f}"))
+                    _steps_cell(r), "–" if r["rtf"] is None else f"{r['rtf']:.1f}"))
     return markdown_table(["integrator", "rtol", "largest position error, 12-20 ms [µm]", "50 ms peak error (nudged)",
                            "first-impact error", "steps (1 s)", "real-time factor"], out)
+
+
+def _steps_cell(row) -> str:
+    """Steps of a work-precision row, and when its run ended if that was before 1 s.
+
+    >>> _steps_cell({"steps": 477, "ended_s": 0.0931}), _steps_cell({"steps": 9089, "ended_s": 1.0})
+    ('477 (ended at 93 ms)', '9089')
+    """
+    if row["steps"] is None:
+        return "–"
+    ended = row.get("ended_s")
+    return f"{row['steps']} (ended at {ended * 1e3:.0f} ms)" if ended is not None and ended < 1.0 - 1e-9 else str(row["steps"])
 
 
 def mode_count(runs: dict, walls: dict, free_free_hz, default_modes: int, t_end_s: float) -> str:

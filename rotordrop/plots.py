@@ -433,6 +433,49 @@ def stick_band_cost(runs, t_end_s, default_m_s=None, ax=None):
     return ax
 
 
+def work_precision(rows, defaults, max_window_peak_err=0.01, ax=None):
+    """Work-precision diagram of ``rotordrop.work_precision`` rows: the largest 12-20 ms position
+    error against the steps of the 1 s drop, log-log, a curve per integrator (tolerance falling
+    left to right). Filled: the 50 ms window peak within ``max_window_peak_err``; open: not;
+    ``defaults`` {integrator: rtol} circled; rows whose 1 s run ended early are left out. A dotted
+    line at a quarter of DOPRI5's default steps.
+
+    >>> rows = [{"integrator": "a", "rtol": r, "state_error_um": e, "window_peak_err": w, "steps": n, "ended_s": 1.0}
+    ...         for r, e, w, n in ((1e-5, 0.2, 0.2, 8000), (1e-6, 0.07, 0.001, 12000))]
+    >>> rows.append({"integrator": "dopri5", "rtol": 1e-5, "state_error_um": 0.016, "window_peak_err": 0.0004,
+    ...              "steps": 26000, "ended_s": 1.0})
+    >>> ax = work_precision(rows, {"a": 1e-6, "dopri5": 1e-5})
+    >>> ax.get_lines()[0].get_xdata().tolist(), ax.get_xscale(), list(ax.get_lines()[-1].get_xdata())
+    ([8000, 12000], 'log', [6500.0, 6500.0])
+    """
+    ax = _ax(ax)
+    methods = list(dict.fromkeys(r["integrator"] for r in rows))
+    for k, m in enumerate(methods):
+        rs = sorted((r for r in rows if r["integrator"] == m and r["ended_s"] is not None and r["ended_s"] >= 1.0 - 1e-9),
+                    key=lambda r: r["steps"])
+        steps = [r["steps"] for r in rs]
+        err = [r["state_error_um"] for r in rs]
+        ax.plot(steps, err, "-", color=f"C{k}", label=m)
+        for r in rs:
+            ok = r["window_peak_err"] <= max_window_peak_err
+            ax.plot([r["steps"]], [r["state_error_um"]], "o", color=f"C{k}", mfc=f"C{k}" if ok else "none")
+            if defaults.get(m) == r["rtol"]:
+                ax.plot([r["steps"]], [r["state_error_um"]], "o", ms=13, mfc="none", color="k", lw=0.8)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.plot([], [], "o", color="0.4", label=f"50 ms peak within {100 * max_window_peak_err:g} %")
+    ax.plot([], [], "o", color="0.4", mfc="none", label="50 ms peak off by more")
+    ax.plot([], [], "o", ms=13, mfc="none", color="k", label="default tolerance")
+    ref = [r["steps"] for r in rows if r["integrator"] == "dopri5" and defaults.get("dopri5") == r["rtol"]]
+    if ref:
+        ax.axvline(ref[0] / 4, color="k", ls=":", lw=0.8, label="4x fewer steps than DOPRI5's default")
+    ax.set_xlabel("steps for the 1 s drop")
+    ax.set_ylabel("largest TDB position error, 12-20 ms [µm]")
+    ax.set_title("work-precision on the reference drop")
+    ax.legend(fontsize=7)
+    return ax
+
+
 def whirl_angle_and_contact(hist, fig=None):
     """Two panels from ``drop.diagnostics.whirl_history``: the unwrapped orbit angle from first
     contact, and the contact fraction per window."""

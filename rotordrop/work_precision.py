@@ -12,17 +12,25 @@ what does each one cost *at a given accuracy*? For every integrator and relative
   the first 50 ms) against that tight run, the worst of rtol and rtol x (1 -+ 1e-3): that window
   ends in rebounds that part between runs, so a single run can pass by luck;
 * ``first_impact_err``: the first contact event's peak, the converged impact number;
-* ``steps`` and ``wall_s`` (median of ``repeats``) of the 1 s reference drop, and ``rtf``.
+* ``steps`` and ``wall_s`` (median of ``repeats``) of the 1 s reference drop, and ``rtf``;
+  ``ended_s``: when that run ended (1 s, or earlier where a loose tolerance let the shaft reach a
+  physical limit, ``DropResult.stopped``: then its steps and ``rtf`` are not those of a 1 s drop).
 
 Errors and steps do not depend on the machine; wall times do (``rtf`` is one run's).
 
-Regenerate the committed table ``data/tables/work_precision.csv`` (~20 s on 2 cores)::
+The tolerances reach far beyond the defaults (to rtol 1e-3), so that the table also answers "what
+would a given speed-up cost?": ``fastest_within`` finds the cheapest row that keeps the impact
+peaks within a bound, ``step_exponent`` how the step count scales with the tolerance (1/5 for a
+5th-order method whose step is set by accuracy, 0 where stability holds it).
+
+Regenerate the committed table ``data/tables/work_precision.csv`` (~30 s on 2 cores)::
 
     python -m rotordrop.work_precision --out data/tables/work_precision.csv
 """
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 
 import numpy as np
@@ -31,10 +39,10 @@ from . import csv_table
 from .params import DATA_DIR
 
 __all__ = ["METHODS", "RTOLS", "ATOL_PER_RTOL_M", "ERROR_TIMES_S", "work_precision", "TABLE", "COLUMNS",
-           "write_table", "read_table", "rtol_for", "atol_for", "main"]
+           "write_table", "read_table", "rtol_for", "atol_for", "fastest_within", "step_exponent", "main"]
 
 METHODS = ("dopri5", "lawson", "imex")
-RTOLS = (1e-5, 5e-6, 3e-6, 1e-6, 3e-7, 1e-7)
+RTOLS = (1e-3, 1e-4, 3e-5, 1e-5, 5e-6, 3e-6, 1e-6, 3e-7, 1e-7)
 #: atol [m] per unit rtol: the ratio of every integrator's default (e.g. rtol 1e-5, atol 1e-10 m)
 ATOL_PER_RTOL_M = 1e-5
 ERROR_TIMES_S = (0.012, 0.014, 0.016, 0.018, 0.020)
@@ -44,7 +52,7 @@ TIGHT_RTOL = 1e-9
 RTOL_NUDGES = (-1e-3, 1e-3)
 TABLE = DATA_DIR / "tables" / "work_precision.csv"
 COLUMNS = ("integrator", "rtol", "atol_m", "state_error_um", "window_peak_err", "first_impact_err", "steps",
-           "wall_s", "rtf")
+           "wall_s", "rtf", "ended_s")
 REGENERATE = "python -m rotordrop.work_precision --out data/tables/work_precision.csv"
 
 
@@ -65,7 +73,7 @@ def _position(result) -> np.ndarray:
 def work_precision(case=None, methods=METHODS, rtols=RTOLS, timing=True, repeats=3, progress=None) -> list:
     """One row per integrator and rtol (module docstring); ``case``: the 1 s reference drop by default.
 
-    ``timing=False`` leaves out the 1 s runs (``steps``, ``wall_s``, ``rtf`` are then None).
+    ``timing=False`` leaves out the 1 s runs (``steps``, ``wall_s``, ``rtf``, ``ended_s`` are then None).
     """
     from .drop import DropCase, simulate
     from .drop.simulate import simulate_interleaved
@@ -87,12 +95,13 @@ def work_precision(case=None, methods=METHODS, rtols=RTOLS, timing=True, repeats
             row = {"integrator": method, "rtol": rtol, "atol_m": c.atol_m,
                    "state_error_um": err * 1e6, "window_peak_err": max(peak_err),
                    "first_impact_err": first_impact_error(window, ref_window),
-                   "steps": None, "wall_s": None, "rtf": None}
+                   "steps": None, "wall_s": None, "rtf": None, "ended_s": None}
             if timing:
                 simulate(c.replace(t_end_s=1e-3))          # compile / load the numba cache
                 walls, results = simulate_interleaved({"run": c}, repeats)
-                row.update(steps=int(results["run"].stats["steps"]), wall_s=walls["run"],
-                           rtf=c.t_end_s / walls["run"])
+                run = results["run"]
+                ended = float(run.t[-1])
+                row.update(steps=int(run.stats["steps"]), wall_s=walls["run"], rtf=ended / walls["run"], ended_s=ended)
             rows.append(row)
             if progress:
                 progress(row)
@@ -104,9 +113,10 @@ def write_table(rows, path=TABLE):
     comments = ["Work-precision of the integrators on the reference drop (rotordrop.work_precision, docs/speed.md):",
                 "state_error_um: largest error of the TDB shaft positions at "
                 + ", ".join(f"{te * 1e3:.0f}" for te in ERROR_TIMES_S) + f" ms vs Lawson at rtol {TIGHT_RTOL:g};"
-                " window_peak_err: 50 ms peak force, worst of rtol and rtol x (1 -+ 1e-3); steps, wall_s, rtf: 1 s drop.",
+                " window_peak_err: 50 ms peak force, worst of rtol and rtol x (1 -+ 1e-3); steps, wall_s, rtf: 1 s drop,"
+                " ended_s: when it ended (earlier than 1 s: it reached a physical limit).",
                 "Errors and steps do not depend on the machine; wall_s and rtf are one run's (median of 3).",
-                "Regenerate (from the repository root, ~20 s on 2 cores):", REGENERATE]
+                "Regenerate (from the repository root, ~30 s on 2 cores):", REGENERATE]
     return csv_table.write(path, rows, COLUMNS, comments)
 
 
@@ -126,6 +136,41 @@ def rtol_for(rows, integrator: str, max_state_error_um: float):
     """
     ok = [r["rtol"] for r in rows if r["integrator"] == integrator and r["state_error_um"] <= max_state_error_um]
     return max(ok) if ok else None
+
+
+def fastest_within(rows, max_window_peak_err: float, max_first_impact_err: float):
+    """The row of ``rows`` with the fewest steps whose 1 s drop ran to its end and whose 50 ms window
+    peak (nudged) and first impact are within the given relative errors; None if no row is.
+
+    Steps, not wall time: they do not depend on the machine, and a step of any of the three
+    integrators costs about the same (docs/speed.md).
+
+    >>> rows = [{"integrator": "a", "rtol": 1e-4, "window_peak_err": 0.08, "first_impact_err": 0.006, "steps": 5500, "ended_s": 1.0},
+    ...         {"integrator": "a", "rtol": 1e-6, "window_peak_err": 0.001, "first_impact_err": 0.001, "steps": 12800, "ended_s": 1.0},
+    ...         {"integrator": "b", "rtol": 1e-3, "window_peak_err": 0.001, "first_impact_err": 0.001, "steps": 480, "ended_s": 0.09}]
+    >>> fastest_within(rows, 0.01, 0.01)["rtol"], fastest_within(rows, 0.1, 0.01)["rtol"], fastest_within(rows, 1e-4, 1e-4)
+    (1e-06, 0.0001, None)
+    """
+    ok = [r for r in rows if r["ended_s"] is not None and r["ended_s"] >= 1.0 - 1e-9
+          and r["window_peak_err"] <= max_window_peak_err and r["first_impact_err"] <= max_first_impact_err]
+    return min(ok, key=lambda r: r["steps"]) if ok else None
+
+
+def step_exponent(rows, integrator: str, rtols) -> float:
+    """The exponent ``x`` of ``steps ~ rtol^-x`` for ``integrator`` over ``rtols`` (least squares in
+    log-log): ``1/5`` if a 5th-order method's step is set by its error estimate, ~0 where the step
+    sits at a stability limit that the tolerance cannot move.
+
+    >>> rows = [{"integrator": "a", "rtol": r, "steps": round(1000 * r ** -0.2)} for r in (1e-7, 1e-6, 1e-5)]
+    >>> round(step_exponent(rows, "a", (1e-7, 1e-6, 1e-5)), 3)
+    0.2
+    """
+    pts = [(math.log(r["rtol"]), math.log(r["steps"])) for r in rows
+           if r["integrator"] == integrator and r["rtol"] in rtols]
+    if len(pts) < 2:
+        raise ValueError(f"step_exponent: rtols = {rtols} give {len(pts)} rows of {integrator!r}; need at least 2")
+    x, y = np.array(pts).T
+    return float(-np.polyfit(x, y, 1)[0])
 
 
 def main(argv=None) -> int:
