@@ -628,7 +628,9 @@ def integrate(y, t, t_end, h, rtol, atol, p, m, race_guess,
         newton_bad = False
         for s in range(1, 7):
             stage_input(y, K, CA, s, h, ytmp)
-            st = rhs(t + CC[s] * h, ytmp, p, m, race_guess, K[s], auxs)
+            # rhs_split itself, not the ``rhs`` wrapper: one call layer less per stage, the same bits,
+            # 12 % of the reference drop's wall time in one A/B comparison
+            st = rhs_split(t + CC[s] * h, ytmp, p, m, race_guess, K[s], auxs, True)
             stats[2] += 1
             stats[3] += abs(auxs[A_ITER]) + abs(auxs[AUX_PER_BEARING + A_ITER])
             if st == RHS_NEWTON_FAILED:
@@ -780,6 +782,6 @@ def rhs_many(ys, p, m, race_guess, out, aux):
     """Evaluate ``rhs`` at every row of ``ys`` (for timing where the cost goes); returns newton iterations."""
     its = 0.0
     for i in range(ys.shape[0]):
-        rhs(0.0, ys[i], p, m, race_guess, out, aux)
+        rhs_split(0.0, ys[i], p, m, race_guess, out, aux, True)     # as ``integrate`` calls it
         its += aux[A_ITER] + aux[AUX_PER_BEARING + A_ITER]
     return its
