@@ -39,14 +39,20 @@ from .layout import (A_DX, A_DY, A_FN, A_FT, A_FX, A_FY, A_FZ, A_ITER, A_PEN, A_
 
 numba_cache.ensure_fresh()        # before anything here is compiled or loaded from numba's cache
 _jit = nb.njit(cache=True)
-normal_force = _jit(contact.normal_force)
-normal_force_derivative = _jit(contact.normal_force_derivative)
-friction_coefficient = _jit(contact.friction_coefficient)
-friction_coefficient_slope = _jit(contact.friction_coefficient_slope)
-slip_velocity = _jit(contact.slip_velocity)
-ball_set_state = _jit(bearing.ball_set_state)
-axial_contact_force = _jit(thrust.axial_contact_force)
-state_offsets = _jit(layout.state_offsets)
+# the small functions of every Newton evaluation are inlined into their callers (numba IR), where
+# a call cost more than their arithmetic: the same operations, so the same bits (6 drops hashed),
+# 3-10 % of a run (A/B, 3 processes a side) for ~5 s more of the one-off compilation. Inlining the
+# whole race solve too gained ~5 % more in some cases but took 2.5 minutes to compile.
+# ``numba_cache`` keys the cache on all their sources, so an edit still reaches the callers.
+_inline = nb.njit(cache=True, inline="always")
+normal_force = _inline(contact.normal_force)
+normal_force_derivative = _inline(contact.normal_force_derivative)
+friction_coefficient = _inline(contact.friction_coefficient)
+friction_coefficient_slope = _inline(contact.friction_coefficient_slope)
+slip_velocity = _inline(contact.slip_velocity)
+ball_set_state = _inline(bearing.ball_set_state)
+axial_contact_force = _inline(thrust.axial_contact_force)
+state_offsets = _inline(layout.state_offsets)
 
 NEWTON_MAX_ITER = 60
 # first attempt with the friction law in the Jacobian: it converges in 2-5 iterations or cycles on
@@ -122,7 +128,7 @@ def contact_state(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, mu_fixed):
     return (fx + bx, fy + by, fx, fy, fn, mu, vs, qmax, pen, a11, a12, a21, a22, kxx, kxy, kyy, gqx, gqy)
 
 
-contact_state = _jit(contact_state)
+contact_state = _inline(contact_state)
 
 
 def newton_offset(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, mu_fixed, max_iter):
@@ -224,7 +230,7 @@ def converged_state(px, py, vx, vy, w_s, w_i, p, st, dx, dy, sx, sy):
     return fx, fy, fn, mu, vs, qmax, rc - (p.race_bore_radius_m - p.shaft_radius_m)
 
 
-converged_state = _jit(converged_state)
+converged_state = _inline(converged_state)
 
 
 def race_equilibrium(px, py, vx, vy, w_s, w_i, cage, p, d0x, d0y, exact=True):
