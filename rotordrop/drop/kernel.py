@@ -41,8 +41,9 @@ numba_cache.ensure_fresh()        # before anything here is compiled or loaded f
 _jit = nb.njit(cache=True)
 # the small functions of every Newton evaluation are inlined into their callers (numba IR), where
 # a call cost more than their arithmetic: the same operations, so the same bits (6 drops hashed),
-# 3-10 % of a run (A/B, 3 processes a side) for ~5 s more of the one-off compilation. Inlining the
-# whole race solve too gained ~5 % more in some cases but took 2.5 minutes to compile.
+# 3-10 % of a run (A/B, 3 processes a side); with the race solve's common path inlined too
+# (``race_equilibrium`` below) 10-26 %, for ~20 s more of the one-off compilation (21 -> 45 s
+# cold). Inlining every Newton solve, the fallback's too, compiled for 2.5 minutes.
 # ``numba_cache`` keys the cache on all their sources, so an edit still reaches the callers.
 _inline = nb.njit(cache=True, inline="always")
 normal_force = _inline(contact.normal_force)
@@ -181,6 +182,7 @@ def newton_offset(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, mu_fixed, max_iter)
     return dx, dy, -max_iter, st, 0.0, 0.0
 
 
+newton_offset_inline = _inline(newton_offset)
 newton_offset = _jit(newton_offset)
 
 
@@ -263,15 +265,21 @@ def race_equilibrium(px, py, vx, vy, w_s, w_i, cage, p, d0x, d0y, exact=True):
     cx, cy = px - dx, py - dy
     if math.sqrt(cx * cx + cy * cy) <= gap:
         dx, dy = 0.0, 0.0
-    ex, ey, its, st, sx, sy = newton_offset(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, math.nan,
-                                            NEWTON_LAW_MAX_ITER)
+    ex, ey, its, st, sx, sy = newton_offset_inline(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, math.nan,
+                                                   NEWTON_LAW_MAX_ITER)
     if its > 0:
         if exact:
             st = contact_state(px, py, vx, vy, w_s, w_i, cage, p, ex, ey, math.nan)
             return ex, ey, st[2], st[3], st[4], st[5], st[6], st[7], st[8], its, st
         fx, fy, fn, mu, vs, qmax, pen = converged_state(px, py, vx, vy, w_s, w_i, p, st, ex, ey, sx, sy)
         return ex, ey, fx, fy, fn, mu, vs, qmax, pen, its, st
-    total = -its
+    return bracketed_mu(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, -its)
+
+
+def bracketed_mu(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, total):
+    """``race_equilibrium``'s fallback where Newton's method with the friction law did not converge
+    (after ``total`` iterations, from ``d = (dx, dy)``): the friction coefficient bracketed by the
+    Illinois false-position iteration, each evaluation a Newton solve with ``mu`` held. Same returns."""
     mus = p.mu_static
     lo, hi = -mus, mus
     # h at the ends; each evaluation solves d(mu) by Newton with mu held
@@ -317,7 +325,10 @@ def race_equilibrium(px, py, vx, vy, w_s, w_i, cage, p, d0x, d0y, exact=True):
     return dx, dy, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -total, st
 
 
-race_equilibrium = _jit(race_equilibrium)
+bracketed_mu = _jit(bracketed_mu)
+# the common path (the first Newton solve, its iteration included) is inlined into the right-hand
+# side; the rare bracketing fallback stays a call (``bracketed_mu``), so it is compiled only once
+race_equilibrium = _inline(race_equilibrium)
 
 
 def race_forces(px, py, vx, vy, w_s, w_i, cage, p, dx, dy):
