@@ -690,7 +690,7 @@ def integrate(y, t, t_end, h, rtol, atol, p, m, race_guess,
     return DONE, t, h, nrec
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def next_step_size(h, err, exponent, keep_factor):
     """The step after an accepted one: ``h SAFETY err^exponent`` within [MIN_FACTOR, MAX_FACTOR] h,
     or ``h`` itself when that would grow it by at most ``keep_factor`` (1: always change)."""
@@ -719,7 +719,7 @@ def failure_code(bad, newton_bad):
     return FAIL_STEP
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def embedded_error(K, CE, h, out):
     """The embedded error estimate ``h sum_s E_s K_s`` of a Runge-Kutta step into ``out``."""
     for i in range(out.shape[0]):
@@ -729,7 +729,7 @@ def embedded_error(K, CE, h, out):
         out[i] = h * ei
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def error_norm(e, y, ynew, atol, rtol, failed):
     """RMS of ``e / (atol + rtol max(|y|, |y_new|))``; ``ERR_FAILED`` for a failed or non-finite trial."""
     n = e.shape[0]
@@ -743,7 +743,7 @@ def error_norm(e, y, ynew, atol, rtol, failed):
     return err
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def clamp_step(t, t_end, h, h_max):
     """The next step: at most ``h_max``, and cut to land on ``t_end`` (then ``last`` is True)."""
     if h > h_max:
@@ -753,7 +753,7 @@ def clamp_step(t, t_end, h, h_max):
     return h, False
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def stage_input(y, K, CA, s, h, out):
     """Runge-Kutta stage ``s`` input: ``out = y + h sum_j CA[s, j] K[j]`` (both integrators)."""
     for i in range(y.shape[0]):

@@ -40,7 +40,7 @@ from .recording import ROWS, accept_step
 KEEP_STEP_FACTOR = 1.3
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def propagator(k, d, tau, E, row):
     """``exp(tau L)`` for ``L = [[0, 1], [-k, -d]]`` into ``E[row] = (E11, E12, E21, E22)``.
 
@@ -177,14 +177,14 @@ def stage_propagators(m, CC, h, Ef, Eb, n_stages):
             Eb[r, 3] = Ef[r, 0] * inv_det
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def to_physical(v, E, row0, N, out):
     """``out`` = ``v`` with each modal pair ``k`` moved by ``exp(c h L)`` (row ``row0 + k`` of ``E``)."""
     out[:] = v
     map_modal(out, E, row0, N)
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def map_modal(vec, E, row0, N):
     """Move the modal pairs of ``vec`` by ``E`` (rows ``row0 + k``), in place."""
     for k in range(N):
@@ -194,7 +194,7 @@ def map_modal(vec, E, row0, N):
         vec[N + k] = E[r, 2] * a + E[r, 3] * w
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def to_frame(slope, Eb, row0, N):
     """A stage's remainder ``slope`` taken back to the frame of t_n, ``exp(-c h L) N``, in place
     (the displacement rows of ``N`` are zero)."""
