@@ -81,7 +81,7 @@ plt.show()
 # menu picks how the equations are stepped (`DropCase.integrator`, chapter 06 section 4): the
 # study's explicit "dopri5", "lawson" (the rotor's modes carried exactly; the integration of a 1 s
 # bounce ~1.7× faster in the bench, at its own default tolerance) or "imex" (also the races' stick
-# band implicit; a 1 s whirl ~2.5× faster, with whirl statistics that agree within sampling error:
+# band implicit; a 1 s whirl ~2× faster, with whirl statistics that agree within sampling error:
 # chapter 11; `docs/speed.md` has the numbers). The whirl presets choose "imex".
 #
 # Things to try: choose *paper: Design_1* (the thinnest ring) and compare it with *paper: no support*;
