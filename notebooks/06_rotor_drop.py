@@ -487,13 +487,16 @@ assert 1.2 < gain[0] < gain[1] < 1.8 and wp_row[("imex", 1e-7)]["steps"] > dopri
 # accuracy (1.71x within 1.5x of DOPRI5's error) and 2.1x at each integrator's default; the bench
 # measures what that is in wall time. The error does not fall smoothly with the tolerance
 # (Lawson at 5e-6 is luckier than at 3e-6): where a step ends relative to an impact matters. The
-# first impact is a converged number for all of them down to rtol 1e-5 (≤ 0.2 %). The 50 ms window maximum is not, for
+# first impact is a converged number for all of them at every tolerance from 1e-7 up to 1e-5 (within 0.2 %). The 50 ms window maximum is not, for
 # the looser tolerances: one of the rebounds that end the window can overtake the first impact. The
 # table's window column is the worst of three runs with rtol nudged by one part in a thousand.
 #
-# **What a larger speed-up would cost.** The work-precision diagram sets every row of the table as
-# error against steps (the tolerance falls from left to right; an open marker is a row whose 50 ms
-# peak is off by more than 1 %).
+# **What a larger speed-up would cost.** The work-precision diagram sets the rows of the table as
+# error against steps. Two measures of accuracy meet in it: a marker's height is the largest
+# position error over 12-20 ms, its fill says whether the 50 ms window peak is within 1 % (open: it
+# is not). Along each curve the tolerance tightens from left to right, except DOPRI5's, whose points
+# stack at ~26 400 steps: its step does not move with the tolerance. The IMEX run at rtol 1e-3 is
+# left out: it did not run the whole second (below).
 
 # %%
 fig, ax = plt.subplots(figsize=(7, 4.5))
@@ -510,28 +513,37 @@ assert 0.15 < spread["lawson"] < 0.25 and abs(spread["dopri5"]) < 0.05 and loose
 best = work_precision.fastest_within(wp, max_window_peak_err=0.01, max_first_impact_err=0.01)
 assert (best["integrator"], best["rtol"]) == ("lawson", 5e-6) and 2.5 < dopri5_steps / best["steps"] < 3.0
 assert wp_row[("lawson", 3e-6)]["window_peak_err"] > 0.1           # a luckier row than its tighter neighbour
-# every row with 4x fewer steps than DOPRI5's default misses the 1 % window, by 8 % or more
-fewer4 = [r for r in wp if r["steps"] * 4 <= dopri5_steps]
-assert fewer4 and all(r["window_peak_err"] > 0.07 for r in fewer4)
-assert wp_row[("imex", 1e-3)]["ended_s"] < 0.1                      # a spurious end at the magnetic bearing's gap
+# every row with 3.5x fewer steps than DOPRI5's default or more misses the 1 % window, by 8 % or more
+fewer = [r for r in wp if r["steps"] * 3.5 <= dopri5_steps]
+assert len(fewer) == 6 and all(r["window_peak_err"] > 0.07 for r in fewer)
+# IMEX at rtol 1e-3 ends early: rerun, it whirls out to the magnetic bearing's gap, where the reference rolls on
+spurious = simulate(DropCase(t_end_s=0.2, integrator="imex", rtol=1e-3, atol_m=work_precision.atol_for(1e-3)))
+display(Markdown(f"IMEX at rtol 1e-3: {spurious.stopped}; largest contact force {spurious.contact_force_N.max():.0f} N "
+                 f"(the reference drop's over 1 s: {ref.contact_force_N.max():.0f} N)"))
+assert spurious.stopped is not None and "air gap" in spurious.stopped and ref.stopped is None
+assert spurious.t[-1] < 0.1 and spurious.contact_force_N.max() > 3 * ref.contact_force_N.max()
 
 # %% [markdown]
 # Two things set the shape of the diagram. Lawson's step count grows as rtol^-0.19 between 1e-5 and
-# 1e-7, close to the 1/5 of a fifth-order method whose step is set by its error estimate: in that
-# range accuracy, not stability, holds the step. Beyond 1e-4 the curve flattens (x ≈ 0.07): at
-# 1e-3 the mean step, 1 s / 4 651 steps = 0.21 ms, is at the explicit limit that the race spin's
-# stick band sets while rolling (3.3 / lambda for lambda ≈ 0.6-1.5e4 1/s, `rotordrop.drop.stiffness`). DOPRI5's count hardly moves at all: its step sits at the stability cap of the
+# 1e-7, close to the 1/5 expected where the error estimate of DOPRI5's tableau (4th order, so a local
+# error ~h^5) sets the step: in that range accuracy, not stability, holds it. IMEX's 0.24 is the 1/4
+# of its pair's 3rd-order estimate. Beyond 1e-4 Lawson's curve flattens (x ≈ 0.07, a fit through
+# two points): at 1e-3 the mean step, 1 s / 4 651 steps = 0.21 ms, is close to the explicit limit
+# that the race spin's stick band sets while rolling (3.3 / lambda = 0.22-0.55 ms for lambda ≈
+# 0.6-1.5e4 1/s, `rotordrop.drop.stiffness`). DOPRI5's count hardly moves at all: its step sits at the stability cap of the
 # stiffest kept mode, which makes its default the most accurate row of the three defaults.
 #
 # So how much can a change of integrator save on this drop? The cheapest row that keeps both the
 # first impact and the 50 ms window within 1 % is Lawson at rtol 5e-6, with 2.9x fewer steps than
 # DOPRI5's default, and it passes by luck: at 3e-6 a rebound at the end of the window is 34 % off.
-# From 1e-6 down every row passes (2.1x fewer steps at 1e-6). Four times fewer steps takes rtol 3e-5 or looser,
-# where a rebound of the window is 8-47 % off and the 20 ms positions are 0.3-41 µm off; at rtol
-# 1e-3 the IMEX run even ends at 93 ms, with the shaft at the magnetic bearing's air gap, where the
-# tight run rolls on. The step that accuracy needs is set by the physics that must be resolved, and a
-# step of any of the three costs about the same, so on this drop an integrator alone cannot make
-# the 1 s run four times cheaper at the accuracy of the impact peaks.
+# From 1e-6 down every row passes (2.1x fewer steps at 1e-6). Every row with 3.5x fewer steps or
+# more (Lawson at 3e-5 and looser, IMEX at 3e-5 and looser) misses the window: among the runs that
+# last the whole second a rebound of the window is 8-47 % off and the 12-20 ms positions 0.3-41 µm;
+# at rtol 1e-3 the IMEX run even whirls out to the magnetic bearing's air gap at 93 ms, where the
+# reference drop rolls on. A Lawson step also costs ~20 % more than a DOPRI5 one (the bench:
+# `docs/speed.md`), so 2.9x fewer steps is ~2.3-2.4x in wall time. On this drop, then, none of the three
+# integrators at any tolerance of the table makes the 1 s run four times cheaper while keeping the
+# impact peaks within 1 %: the step that accuracy needs is set by the physics that must be resolved.
 
 # %% [markdown]
 # ### Mode count

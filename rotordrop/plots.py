@@ -433,11 +433,12 @@ def stick_band_cost(runs, t_end_s, default_m_s=None, ax=None):
     return ax
 
 
-def work_precision(rows, defaults, max_window_peak_err=0.01, ax=None):
+def work_precision(rows, defaults, max_window_peak_err=0.01, t_end_s=1.0, ax=None):
     """Work-precision diagram of ``rotordrop.work_precision`` rows: the largest 12-20 ms position
     error against the steps of the 1 s drop, log-log, a curve per integrator (tolerance falling
     left to right). Filled: the 50 ms window peak within ``max_window_peak_err``; open: not;
-    ``defaults`` {integrator: rtol} circled; rows whose 1 s run ended early are left out. A dotted
+    ``defaults`` {integrator: rtol} circled; rows whose run ended before ``t_end_s`` (the table's
+    1 s) are left out. A dotted
     line at a quarter of DOPRI5's default steps.
 
     >>> rows = [{"integrator": "a", "rtol": r, "state_error_um": e, "window_peak_err": w, "steps": n, "ended_s": 1.0}
@@ -451,8 +452,8 @@ def work_precision(rows, defaults, max_window_peak_err=0.01, ax=None):
     ax = _ax(ax)
     methods = list(dict.fromkeys(r["integrator"] for r in rows))
     for k, m in enumerate(methods):
-        rs = sorted((r for r in rows if r["integrator"] == m and r["ended_s"] is not None and r["ended_s"] >= 1.0 - 1e-9),
-                    key=lambda r: r["steps"])
+        ran = (r for r in rows if r["integrator"] == m and r["ended_s"] is not None and r["ended_s"] >= t_end_s * (1 - 1e-9))
+        rs = sorted(ran, key=lambda r: r["steps"])
         steps = [r["steps"] for r in rs]
         err = [r["state_error_um"] for r in rs]
         ax.plot(steps, err, "-", color=f"C{k}", label=m)

@@ -20,8 +20,8 @@ Errors and steps do not depend on the machine; wall times do (``rtf`` is one run
 
 The tolerances reach far beyond the defaults (to rtol 1e-3), so that the table also answers "what
 would a given speed-up cost?": ``fastest_within`` finds the cheapest row that keeps the impact
-peaks within a bound, ``step_exponent`` how the step count scales with the tolerance (1/5 for a
-5th-order method whose step is set by accuracy, 0 where stability holds it).
+peaks within a bound, ``step_exponent`` how the step count scales with the tolerance (1/5 for
+DOPRI5's error estimate where accuracy sets the step, 0 where stability holds it).
 
 Regenerate the committed table ``data/tables/work_precision.csv`` (~30 s on 2 cores)::
 
@@ -138,12 +138,13 @@ def rtol_for(rows, integrator: str, max_state_error_um: float):
     return max(ok) if ok else None
 
 
-def fastest_within(rows, max_window_peak_err: float, max_first_impact_err: float):
-    """The row of ``rows`` with the fewest steps whose 1 s drop ran to its end and whose 50 ms window
-    peak (nudged) and first impact are within the given relative errors; None if no row is.
+def fastest_within(rows, max_window_peak_err: float, max_first_impact_err: float, t_end_s: float = 1.0):
+    """The row of ``rows`` with the fewest steps whose drop ran to its end ``t_end_s`` (the table's:
+    1 s) and whose 50 ms window peak (nudged) and first impact are within the given relative errors;
+    None if no row is.
 
-    Steps, not wall time: they do not depend on the machine, and a step of any of the three
-    integrators costs about the same (docs/speed.md).
+    Steps, not wall time: they do not depend on the machine (a Lawson or IMEX step costs 20-40 %
+    more than a DOPRI5 one, docs/speed.md, so a ratio of steps overstates the ratio of wall times).
 
     >>> rows = [{"integrator": "a", "rtol": 1e-4, "window_peak_err": 0.08, "first_impact_err": 0.006, "steps": 5500, "ended_s": 1.0},
     ...         {"integrator": "a", "rtol": 1e-6, "window_peak_err": 0.001, "first_impact_err": 0.001, "steps": 12800, "ended_s": 1.0},
@@ -151,15 +152,16 @@ def fastest_within(rows, max_window_peak_err: float, max_first_impact_err: float
     >>> fastest_within(rows, 0.01, 0.01)["rtol"], fastest_within(rows, 0.1, 0.01)["rtol"], fastest_within(rows, 1e-4, 1e-4)
     (1e-06, 0.0001, None)
     """
-    ok = [r for r in rows if r["ended_s"] is not None and r["ended_s"] >= 1.0 - 1e-9
+    ok = [r for r in rows if r["ended_s"] is not None and r["ended_s"] >= t_end_s * (1 - 1e-9)
           and r["window_peak_err"] <= max_window_peak_err and r["first_impact_err"] <= max_first_impact_err]
     return min(ok, key=lambda r: r["steps"]) if ok else None
 
 
 def step_exponent(rows, integrator: str, rtols) -> float:
     """The exponent ``x`` of ``steps ~ rtol^-x`` for ``integrator`` over ``rtols`` (least squares in
-    log-log): ``1/5`` if a 5th-order method's step is set by its error estimate, ~0 where the step
-    sits at a stability limit that the tolerance cannot move.
+    log-log): ``1/(q + 1)`` if the step is set by an error estimate of order ``q`` (1/5 for DOPRI5's
+    4th-order estimate, 1/4 for the IMEX pair's 3rd-order one), ~0 where the step sits at a
+    stability limit that the tolerance cannot move.
 
     >>> rows = [{"integrator": "a", "rtol": r, "steps": round(1000 * r ** -0.2)} for r in (1e-7, 1e-6, 1e-5)]
     >>> round(step_exponent(rows, "a", (1e-7, 1e-6, 1e-5)), 3)
