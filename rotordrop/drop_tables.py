@@ -24,9 +24,9 @@ from .drop.diagnostics import (classify, first_impact_peaks, impact_peak, impact
                                race_catch_up_time, race_offset_rate, rolling_time, speed_loss, surface_speed_ratio,
                                time_force_exceeds)
 from .drop.energy import budget_residual
-from .fe import DEFAULT_CUTOFF_HZ
 from .drop.estimates import (displacement_requirement, fall_energy, impact_speed, synchronous_whirl_force,
                              unbalance_force)
+from .fe import DEFAULT_CUTOFF_HZ
 from .life import dynamic_load_rating
 from .units import rad_s_to_rpm, rpm_to_rad_s
 
@@ -406,7 +406,7 @@ def work_precision(rows, defaults) -> str:
     steps (and when it ended, if early) and real-time factor; ``defaults`` {integrator: rtol} marks each one's default.
 
     >>> row = {"integrator": "lawson", "rtol": 1e-6, "state_error_um": 0.0734, "window_peak_err": 0.0007,
-    ...        "first_impact_err": 0.0006, "steps": 12435, "rtf": 9.1}
+    ...        "first_impact_err": 0.0006, "steps": 12435, "rtf": 9.1, "ended_s": 1.0}
     >>> work_precision([row], {"lawson": 1e-6}).splitlines()[2]
     '| lawson | 1e-06 (default) | 0.073 | 0.07 % | 0.06 % | 12435 | 9.1 |'
     """
@@ -426,10 +426,10 @@ def _steps_cell(row) -> str:
     >>> _steps_cell({"steps": 477, "ended_s": 0.0931}), _steps_cell({"steps": 9089, "ended_s": 1.0})
     ('477 (ended at 93 ms)', '9089')
     """
+    from .work_precision import ran_to_end
     if row["steps"] is None:
         return "–"
-    ended = row.get("ended_s")
-    return f"{row['steps']} (ended at {ended * 1e3:.0f} ms)" if ended is not None and ended < 1.0 - 1e-9 else str(row["steps"])
+    return str(row["steps"]) if ran_to_end(row) else f"{row['steps']} (ended at {row['ended_s'] * 1e3:.0f} ms)"
 
 
 def mode_count(runs: dict, walls: dict, free_free_hz, default_modes: int, t_end_s: float) -> str:

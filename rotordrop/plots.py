@@ -449,11 +449,11 @@ def work_precision(rows, defaults, max_window_peak_err=0.01, t_end_s=1.0, ax=Non
     >>> ax.get_lines()[0].get_xdata().tolist(), ax.get_xscale(), list(ax.get_lines()[-1].get_xdata())
     ([8000, 12000], 'log', [6500.0, 6500.0])
     """
+    from .work_precision import ran_to_end
     ax = _ax(ax)
     methods = list(dict.fromkeys(r["integrator"] for r in rows))
     for k, m in enumerate(methods):
-        ran = (r for r in rows if r["integrator"] == m and r["ended_s"] is not None and r["ended_s"] >= t_end_s * (1 - 1e-9))
-        rs = sorted(ran, key=lambda r: r["steps"])
+        rs = sorted((r for r in rows if r["integrator"] == m and ran_to_end(r, t_end_s)), key=lambda r: r["steps"])
         steps = [r["steps"] for r in rs]
         err = [r["state_error_um"] for r in rs]
         ax.plot(steps, err, "-", color=f"C{k}", label=m)

@@ -39,7 +39,7 @@ from . import csv_table
 from .params import DATA_DIR
 
 __all__ = ["METHODS", "RTOLS", "ATOL_PER_RTOL_M", "ERROR_TIMES_S", "work_precision", "TABLE", "COLUMNS",
-           "write_table", "read_table", "rtol_for", "atol_for", "fastest_within", "step_exponent", "main"]
+           "write_table", "read_table", "rtol_for", "atol_for", "ran_to_end", "fastest_within", "step_exponent", "main"]
 
 METHODS = ("dopri5", "lawson", "imex")
 RTOLS = (1e-3, 1e-4, 3e-5, 1e-5, 5e-6, 3e-6, 1e-6, 3e-7, 1e-7)
@@ -138,6 +138,16 @@ def rtol_for(rows, integrator: str, max_state_error_um: float):
     return max(ok) if ok else None
 
 
+def ran_to_end(row, t_end_s: float = 1.0) -> bool:
+    """Whether the timed drop of ``row`` lasted its whole ``t_end_s`` (the table's: 1 s); False if it
+    ended early at a physical limit, or was not timed (``ended_s`` None).
+
+    >>> ran_to_end({"ended_s": 1.0}), ran_to_end({"ended_s": 0.0931}), ran_to_end({"ended_s": None})
+    (True, False, False)
+    """
+    return row.get("ended_s") is not None and row["ended_s"] >= t_end_s * (1 - 1e-9)
+
+
 def fastest_within(rows, max_window_peak_err: float, max_first_impact_err: float, t_end_s: float = 1.0):
     """The row of ``rows`` with the fewest steps whose drop ran to its end ``t_end_s`` (the table's:
     1 s) and whose 50 ms window peak (nudged) and first impact are within the given relative errors;
@@ -152,7 +162,7 @@ def fastest_within(rows, max_window_peak_err: float, max_first_impact_err: float
     >>> fastest_within(rows, 0.01, 0.01)["rtol"], fastest_within(rows, 0.1, 0.01)["rtol"], fastest_within(rows, 1e-4, 1e-4)
     (1e-06, 0.0001, None)
     """
-    ok = [r for r in rows if r["ended_s"] is not None and r["ended_s"] >= t_end_s * (1 - 1e-9)
+    ok = [r for r in rows if ran_to_end(r, t_end_s)
           and r["window_peak_err"] <= max_window_peak_err and r["first_impact_err"] <= max_first_impact_err]
     return min(ok, key=lambda r: r["steps"]) if ok else None
 

@@ -42,16 +42,16 @@ import numba as nb
 import numpy as np
 
 from .. import contact
-from .kernel import (ERR_FAILED, clamp_step, error_norm, failure_code, next_step_size, rejected_step_size,
-                     rhs_split, state_offsets)
+from .kernel import (ERR_FAILED, clamp_step, error_norm, failure_code, friction_coefficient_slope, next_step_size,
+                     rejected_step_size, rhs_split, state_offsets)
+from .numba_cache import inlined_jit
 from .layout import A_DX, A_DY, A_FN, A_ITER, A_VSLIP, AUX_PER_BEARING, BUFFER_FULL, DONE, RHS_NEWTON_FAILED
 from .lawson import KEEP_STEP_FACTOR, map_modal, stage_propagators, to_frame, to_physical
 from .recording import ROWS, accept_step
 
 __all__ = ["STAGES", "ERROR_EXPONENT", "ark436_tableau", "integrate_imex"]
 
-friction_coefficient_slope = nb.njit(cache=True)(contact.friction_coefficient_slope)
-stick_band_rate = nb.njit(cache=True)(contact.stick_band_rate)
+stick_band_rate = inlined_jit(contact.stick_band_rate)
 
 STAGES = 6
 #: -1 / (order of the embedded estimate + 1)
@@ -97,14 +97,14 @@ def ark436_tableau(exact: bool = False) -> tuple:
             np.array(_B, dtype=float), np.array(_B_HAT, dtype=float))
 
 
-@nb.njit(cache=True, inline="always")
+@inlined_jit
 def race_spin_rate(p, fn_N, v_slip_m_s):
     """``contact.stick_band_rate`` of a race carrying ``fn_N`` at slip speed ``v_slip_m_s`` [1/s]."""
     slope = friction_coefficient_slope(v_slip_m_s, p.mu_kinetic, p.mu_static, p.slip_velocity_reg_m_s)
     return stick_band_rate(fn_N, slope, p.race_bore_radius_m, p.race_inertia_kg_m2)
 
 
-@nb.njit(cache=True, inline="always")
+@inlined_jit
 def race_spin_rates(p, aux, lam):
     """``lam[b]`` = the stick band's pull on race ``b``'s spin at the state of ``aux`` (>= 0)."""
     for b in range(2):
@@ -114,7 +114,7 @@ def race_spin_rates(p, aux, lam):
             lam[b] = max(0.0, race_spin_rate(p, fn, aux[AUX_PER_BEARING * b + A_VSLIP]))
 
 
-@nb.njit(cache=True, inline="always")
+@inlined_jit
 def contact_normals(y, aux, m, p, off, nrm):
     """``nrm[b]`` = unit normal of TDB ``b``'s shaft/race contact at ``(y, aux)`` (zeros if centred)."""
     N = m.stiffness.shape[0]
@@ -134,7 +134,7 @@ def contact_normals(y, aux, m, p, off, nrm):
         nrm[b, 1] = cy / rc if rc > 0.0 else 0.0
 
 
-@nb.njit(cache=True, inline="always")
+@inlined_jit
 def surface_spin(y, m, p, off, nrm, b):
     """The race spin at which TDB ``b`` would not slip (Eqs. 10-11 with ``v_slip = 0``) at state ``y``,
     along the normal ``nrm[b]``: ``(t . v_rel + omega R_s) / R_i``, ``t = (-n_y, n_x)``."""

@@ -39,13 +39,11 @@ from .layout import (A_DX, A_DY, A_FN, A_FT, A_FX, A_FY, A_FZ, A_ITER, A_PEN, A_
 
 numba_cache.ensure_fresh()        # before anything here is compiled or loaded from numba's cache
 _jit = nb.njit(cache=True)
-# the small functions of every Newton evaluation are inlined into their callers (numba IR), where
-# a call cost more than their arithmetic: the same operations, so the same bits (6 drops hashed),
-# 3-10 % of a run (A/B, 3 processes a side); with the race solve's common path inlined too
-# (``race_equilibrium`` below) 10-26 %, for ~20 s more of the one-off compilation (21 -> 45 s
-# cold). Inlining every Newton solve, the fallback's too, compiled for 2.5 minutes.
-# ``numba_cache`` keys the cache on all their sources, so an edit still reaches the callers.
-_inline = nb.njit(cache=True, inline="always")
+# the laws of every Newton evaluation, inlined into their callers (``numba_cache.inlined_jit``):
+# with the race solve's common path (``race_equilibrium`` below) 10-26 % of a run, for ~20 s more
+# of the one-off compilation (21 -> 45 s cold); inlining every Newton solve, the fallback's too,
+# compiled for 2.5 minutes
+_inline = numba_cache.inlined_jit
 normal_force = _inline(contact.normal_force)
 normal_force_derivative = _inline(contact.normal_force_derivative)
 friction_coefficient = _inline(contact.friction_coefficient)
@@ -182,8 +180,8 @@ def newton_offset(px, py, vx, vy, w_s, w_i, cage, p, dx, dy, mu_fixed, max_iter)
     return dx, dy, -max_iter, st, 0.0, 0.0
 
 
-newton_offset_inline = _inline(newton_offset)
-newton_offset = _jit(newton_offset)
+newton_offset_inline = _inline(newton_offset)     # race_equilibrium's common path
+newton_offset = _jit(newton_offset)               # the fallback's solves, one compiled copy
 
 
 @nb.njit(cache=True)
@@ -645,8 +643,8 @@ def integrate(y, t, t_end, h, rtol, atol, p, m, race_guess,
         newton_bad = False
         for s in range(1, 7):
             stage_input(y, K, CA, s, h, ytmp)
-            # rhs_split itself, not the ``rhs`` wrapper: one call layer less per stage, the same bits,
-            # 12 % of the reference drop's wall time in one A/B comparison
+            # rhs_split itself, not the ``rhs`` wrapper: 12 % of the reference drop's wall time in
+            # one A/B comparison, the same bits (the wrapper inlined did not recover it)
             st = rhs_split(t + CC[s] * h, ytmp, p, m, race_guess, K[s], auxs, True)
             stats[2] += 1
             stats[3] += abs(auxs[A_ITER]) + abs(auxs[AUX_PER_BEARING + A_ITER])
@@ -690,7 +688,7 @@ def integrate(y, t, t_end, h, rtol, atol, p, m, race_guess,
     return DONE, t, h, nrec
 
 
-@nb.njit(cache=True, inline="always")
+@_inline
 def next_step_size(h, err, exponent, keep_factor):
     """The step after an accepted one: ``h SAFETY err^exponent`` within [MIN_FACTOR, MAX_FACTOR] h,
     or ``h`` itself when that would grow it by at most ``keep_factor`` (1: always change)."""
@@ -719,7 +717,7 @@ def failure_code(bad, newton_bad):
     return FAIL_STEP
 
 
-@nb.njit(cache=True, inline="always")
+@_inline
 def embedded_error(K, CE, h, out):
     """The embedded error estimate ``h sum_s E_s K_s`` of a Runge-Kutta step into ``out``."""
     for i in range(out.shape[0]):
@@ -729,7 +727,7 @@ def embedded_error(K, CE, h, out):
         out[i] = h * ei
 
 
-@nb.njit(cache=True, inline="always")
+@_inline
 def error_norm(e, y, ynew, atol, rtol, failed):
     """RMS of ``e / (atol + rtol max(|y|, |y_new|))``; ``ERR_FAILED`` for a failed or non-finite trial."""
     n = e.shape[0]
@@ -743,7 +741,7 @@ def error_norm(e, y, ynew, atol, rtol, failed):
     return err
 
 
-@nb.njit(cache=True, inline="always")
+@_inline
 def clamp_step(t, t_end, h, h_max):
     """The next step: at most ``h_max``, and cut to land on ``t_end`` (then ``last`` is True)."""
     if h > h_max:
@@ -753,7 +751,7 @@ def clamp_step(t, t_end, h, h_max):
     return h, False
 
 
-@nb.njit(cache=True, inline="always")
+@_inline
 def stage_input(y, K, CA, s, h, out):
     """Runge-Kutta stage ``s`` input: ``out = y + h sum_j CA[s, j] K[j]`` (both integrators)."""
     for i in range(y.shape[0]):

@@ -32,6 +32,7 @@ import numpy as np
 
 from .kernel import (ERROR_EXPONENT, embedded_error, clamp_step, error_norm, failure_code, next_step_size,
                      rejected_step_size, rhs_split, stage_input)
+from .numba_cache import inlined_jit
 from .layout import A_ITER, AUX_PER_BEARING, BUFFER_FULL, DONE, RHS_NEWTON_FAILED
 from .recording import ROWS, accept_step
 
@@ -40,7 +41,7 @@ from .recording import ROWS, accept_step
 KEEP_STEP_FACTOR = 1.3
 
 
-@nb.njit(cache=True, inline="always")
+@inlined_jit
 def propagator(k, d, tau, E, row):
     """``exp(tau L)`` for ``L = [[0, 1], [-k, -d]]`` into ``E[row] = (E11, E12, E21, E22)``.
 
@@ -177,14 +178,14 @@ def stage_propagators(m, CC, h, Ef, Eb, n_stages):
             Eb[r, 3] = Ef[r, 0] * inv_det
 
 
-@nb.njit(cache=True, inline="always")
+@inlined_jit
 def to_physical(v, E, row0, N, out):
     """``out`` = ``v`` with each modal pair ``k`` moved by ``exp(c h L)`` (row ``row0 + k`` of ``E``)."""
     out[:] = v
     map_modal(out, E, row0, N)
 
 
-@nb.njit(cache=True, inline="always")
+@inlined_jit
 def map_modal(vec, E, row0, N):
     """Move the modal pairs of ``vec`` by ``E`` (rows ``row0 + k``), in place."""
     for k in range(N):
@@ -194,7 +195,7 @@ def map_modal(vec, E, row0, N):
         vec[N + k] = E[r, 2] * a + E[r, 3] * w
 
 
-@nb.njit(cache=True, inline="always")
+@inlined_jit
 def to_frame(slope, Eb, row0, N):
     """A stage's remainder ``slope`` taken back to the frame of t_n, ``exp(-c h L) N``, in place
     (the displacement rows of ``N`` are zero)."""

@@ -27,13 +27,22 @@ import hashlib
 import os
 from pathlib import Path
 
-__all__ = ["SOURCES", "sources_digest", "ensure_fresh"]
+import numba as nb
+
+__all__ = ["SOURCES", "sources_digest", "ensure_fresh", "inlined_jit"]
 
 _PKG = Path(__file__).resolve().parent.parent
 #: every file whose code ends up inside a compiled drop kernel (relative to the package)
 SOURCES = ("contact.py", "bearing.py", "thrust.py", "drop/layout.py", "drop/kernel.py", "drop/lawson.py",
            "drop/lagged.py", "drop/recording.py", "drop/imex.py")
 STAMP_NAME = "rotordrop_kernel_sources.sha256"
+
+#: ``njit`` for the small functions of the kernels' hot loops: compiled into each compiled caller
+#: at numba's IR level, where a call cost more than their arithmetic (the Newton evaluation's
+#: contact, friction and ball-set laws, the integrators' stage and error helpers; docs/speed.md,
+#: "Fewer calls"). The same operations, so the same bits; still cached and callable from Python.
+#: Their callers' cached code holds them, hence ``ensure_fresh`` over all of ``SOURCES``.
+inlined_jit = nb.njit(cache=True, inline="always")
 
 
 def sources_digest(root=None) -> str:

@@ -19,6 +19,7 @@ import numba as nb
 import numpy as np
 
 from .kernel import physical_stop
+from .numba_cache import inlined_jit
 from .layout import AUX_PER_BEARING
 
 N_FLAGS = 4
@@ -34,7 +35,7 @@ def new_recorder(t, y, aux):
     return prev_t, y.copy(), aux.copy(), flags
 
 
-@nb.njit(cache=True, inline="always")
+@inlined_jit
 def contact_event(aux_new, aux_old, peak):
     """True if a contact opened or closed, or a contact force passed ``peak`` (2,), updated in place."""
     event = False
@@ -49,7 +50,7 @@ def contact_event(aux_new, aux_old, peak):
     return event
 
 
-@nb.njit(cache=True, inline="always")
+@inlined_jit
 def record_step(t, y, aux, event, force, record_every, rec_t, rec_y, rec_aux, prev_t, prev_y, prev_aux, flags):
     """Record the accepted step ``(t, y, aux)`` if due (``force``: always), with the step before an event."""
     flags[SINCE] += 1
@@ -76,7 +77,7 @@ def record_step(t, y, aux, event, force, record_every, rec_t, rec_y, rec_aux, pr
         prev_aux[:] = aux
 
 
-@nb.njit(cache=True, inline="always")
+@inlined_jit
 def accept_step(t, y, aux_new, aux1, peak, last, p, phi_amb, record_every, rec_t, rec_y, rec_aux,
                 prev_t, prev_y, prev_aux, flags, stats):
     """Take the outputs ``aux_new`` of the accepted step to ``(t, y)`` into ``aux1``, count it in
